@@ -1,0 +1,1 @@
+#include "EllipseAlgebra.h"

@@ -1,0 +1,72 @@
+// Plain C++ (no VTK): a d-dimensional Gaussian mixture over weighted samples.
+#ifndef etf_GaussianMixture_h
+#define etf_GaussianMixture_h
+
+#include <Eigen/Dense>
+
+#include <cstddef>
+#include <vector>
+
+namespace etf
+{
+
+/// Points with non-negative weights, e.g. the centres of non-empty histogram
+/// bins weighted by their counts. Coordinates are row-major: point i is
+/// Coordinates[i*Dimension .. i*Dimension+Dimension-1].
+struct WeightedSamples
+{
+  int Dimension = 2;
+  std::vector<double> Coordinates;
+  std::vector<double> Weights;
+
+  std::size_t Size() const { return Weights.size(); }
+  const double* Point(std::size_t i) const { return Coordinates.data() + i * Dimension; }
+  double TotalWeight() const;
+  void Add(const double* point, double weight);
+};
+
+/// One mixture component. A Locked component keeps Weight, Mean and
+/// Covariance bit-identical through EM and greedy insertion.
+struct GaussianComponent
+{
+  double Weight = 1.0;
+  Eigen::VectorXd Mean;
+  Eigen::MatrixXd Covariance;
+  bool Locked = false;
+};
+
+class GaussianMixture
+{
+public:
+  explicit GaussianMixture(int dimension = 2)
+    : Dimension(dimension)
+  {
+  }
+
+  int GetDimension() const { return this->Dimension; }
+  std::size_t Size() const { return this->Components.size(); }
+  bool Empty() const { return this->Components.empty(); }
+
+  std::vector<GaussianComponent>& GetComponents() { return this->Components; }
+  const std::vector<GaussianComponent>& GetComponents() const { return this->Components; }
+  GaussianComponent& operator[](std::size_t j) { return this->Components[j]; }
+  const GaussianComponent& operator[](std::size_t j) const { return this->Components[j]; }
+  void Add(const GaussianComponent& component) { this->Components.push_back(component); }
+
+  /// log N(x | mean_j, cov_j), without the weight. -inf for a singular covariance.
+  double ComponentLogDensity(std::size_t j, const double* x) const;
+  /// log sum_j w_j N(x | mean_j, cov_j), computed with log-sum-exp.
+  double LogDensity(const double* x) const;
+  /// Weighted mean log-likelihood of samples (sum w_i log p(x_i) / sum w_i).
+  double MeanLogLikelihood(const WeightedSamples& samples) const;
+  /// Number of free parameters (for BIC): locked components contribute none.
+  int FreeParameterCount() const;
+
+private:
+  int Dimension;
+  std::vector<GaussianComponent> Components;
+};
+
+} // namespace etf
+
+#endif
