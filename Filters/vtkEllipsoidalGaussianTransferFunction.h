@@ -14,12 +14,24 @@
  * and a segment of length L at constant features x has opacity
  * 1 - exp(-L sum_j tau_j(x)).
  *
- * Every edit goes through the undo history and bumps the MTime.
+ * Every edit goes through the undo history and bumps the MTime; an edit that
+ * changes nothing (e.g. Translate by (0, 0)) and a rejected edit do neither.
+ * The history keeps the last GetMaximumHistory() (256) states; a new edit
+ * clears the redo list. The Locked flag does not block edits here: it marks
+ * the ETF for the mixture fitters (see ToMixture), which keep it fixed.
+ *
+ * Subdivide replaces ETF i by the two halves of etf::SubdivideAlongMajorAxis
+ * (children at i and i+1). Both children keep the parent's peak opacity,
+ * colour, visibility and locked flag, and each takes half its weight.
+ *
+ * Evaluation clamps a peak opacity to at most 1 - 1e-6 before taking
+ * -ln(1 - alpha), so an opaque ETF has a finite extinction (about 13.8 per
+ * unit distance).
  */
 #ifndef vtkEllipsoidalGaussianTransferFunction_h
 #define vtkEllipsoidalGaussianTransferFunction_h
 
-#include "vtkETFFiltersModule.h" // For export macro
+#include "vtketfFiltersModule.h" // For export macro (named after LIBRARY_NAME)
 #include "vtkObject.h"
 
 #include <memory> // For std::unique_ptr
@@ -67,6 +79,8 @@ public:
   bool GetVisibility(int index) const;
   bool GetLocked(int index) const;
   double GetWeight(int index) const;
+  /** Optional names of the two feature axes (saved in the JSON); nullptr if unset. */
+  const char* GetFeatureName(int axis) const;
   /** W with W^T W = Sigma^-1, row-major (W00, W01, W10, W11). */
   void GetWhitening(int index, double whitening[4]) const;
   ///@}
@@ -85,6 +99,8 @@ public:
   void SetLocked(int index, bool locked);
   /** The paper's Eq. 9 colours for all ETFs; m keeps lightness off black. */
   void AssignAutomaticColors(int m = 1);
+  /** Names of the two feature axes; both nullptr clears them. */
+  void SetFeatureNames(const char* first, const char* second);
   ///@}
 
   ///@{
@@ -94,6 +110,8 @@ public:
   bool CanUndo() const;
   bool CanRedo() const;
   void ClearHistory();
+  int GetNumberOfUndoSteps() const;
+  static int GetMaximumHistory();
   ///@}
 
   ///@{
