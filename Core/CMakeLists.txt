@@ -5,6 +5,7 @@ add_library(etfcore STATIC
   GaussianMixture.cxx
   GreedyMixtureFitter.cxx
   PerceptualColors.cxx
+  ReferenceIntegrator.cxx
   SegmentIntegral.cxx)
 target_include_directories(etfcore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
