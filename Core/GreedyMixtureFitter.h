@@ -28,6 +28,11 @@ struct GreedySettings
   /// Candidates generated per existing component.
   int CandidatesPerComponent = 10;
   int PartialEMIterations = 10;
+  /// Candidates are built and partially fitted on at most this many points of
+  /// a component's support, drawn in proportion to weight (systematic
+  /// sampling), for speed; the best few are then scored on all points.
+  /// 0: the whole support.
+  int SupportSampleSize = 2000;
   std::uint64_t Seed = 1;
   EMSettings EM;
   /// Called after each insertion with (current k, maximum k); may be empty.
