@@ -53,6 +53,31 @@ void Whiten(const ReferenceFunction& f, const double x[2], double z[2])
   z[0] = f.Whitening[0] * d0 + f.Whitening[1] * d1;
   z[1] = f.Whitening[2] * d0 + f.Whitening[3] * d1;
 }
+// Squared whitened distance below which a segment's integral is evaluated;
+// beyond it exp(-r^2/2) < 1e-26 and the contribution is taken as exactly 0.
+constexpr double NegligibleSquaredDistance = 120.0;
+
+// The unit-segment integral of one ETF, skipped (0) when the whole segment
+// stays so far from the centre that it cannot matter (the cheap test keeps
+// empty space fast).
+double FunctionUnitIntegral(const ReferenceFunction& f, const double front[2], const double back[2])
+{
+  double zf[2], zb[2];
+  Whiten(f, front, zf);
+  Whiten(f, back, zb);
+  const double d0 = zb[0] - zf[0];
+  const double d1 = zb[1] - zf[1];
+  const double dd = d0 * d0 + d1 * d1;
+  double s = dd > 0.0 ? -(zf[0] * d0 + zf[1] * d1) / dd : 0.0;
+  s = std::min(1.0, std::max(0.0, s));
+  const double c0 = zf[0] + s * d0;
+  const double c1 = zf[1] + s * d1;
+  if (!(c0 * c0 + c1 * c1 < NegligibleSquaredDistance))
+  {
+    return 0.0;
+  }
+  return UnitSegmentGaussianIntegral(zf, zb, 2);
+}
 } // namespace
 
 double ExtinctionFromPeakOpacity(double peakOpacity, double unitDistance)
@@ -75,10 +100,7 @@ double ReferenceIntegrator::SegmentOpticalDepth(
     {
       continue;
     }
-    double zf[2], zb[2];
-    Whiten(f, frontFeatures, zf);
-    Whiten(f, backFeatures, zb);
-    depth += f.Extinction * length * UnitSegmentGaussianIntegral(zf, zb, 2);
+    depth += f.Extinction * length * FunctionUnitIntegral(f, frontFeatures, backFeatures);
   }
   return depth;
 }
@@ -89,19 +111,27 @@ double ReferenceIntegrator::SegmentColor(const double frontFeatures[2],
   color[0] = color[1] = color[2] = 0.0;
   opacity = 0.0;
   const std::size_t count = this->Functions.size();
-  std::vector<double> depths(count, 0.0);
+  // Small sets (the usual case) stay on the stack: this runs per sub-step.
+  constexpr std::size_t stackSize = 32;
+  double stackBuffer[2 * stackSize];
+  std::vector<double> heapBuffer;
+  double* depths = stackBuffer;
+  if (count > stackSize)
+  {
+    heapBuffer.resize(2 * count);
+    depths = heapBuffer.data();
+  }
+  double* weights = depths + std::max(count, stackSize);
   double total = 0.0;
   for (std::size_t j = 0; j < count; ++j)
   {
     const ReferenceFunction& f = this->Functions[j];
+    depths[j] = 0.0;
     if (f.Extinction <= 0.0)
     {
       continue;
     }
-    double zf[2], zb[2];
-    Whiten(f, frontFeatures, zf);
-    Whiten(f, backFeatures, zb);
-    depths[j] = f.Extinction * length * UnitSegmentGaussianIntegral(zf, zb, 2);
+    depths[j] = f.Extinction * length * FunctionUnitIntegral(f, frontFeatures, backFeatures);
     total += depths[j];
   }
   if (!(total > 0.0))
@@ -111,13 +141,13 @@ double ReferenceIntegrator::SegmentColor(const double frontFeatures[2],
   opacity = -std::expm1(-total);
 
   // Emission weights w_j with sum_j w_j = opacity exactly.
-  std::vector<double> weights(depths);
+  std::copy(depths, depths + count, weights);
   const int nodes = std::min(this->ColorQuadratureNodes, MaximumQuadratureNodes);
   if (nodes >= 2 && count > 1)
   {
     double s[MaximumQuadratureNodes], g[MaximumQuadratureNodes];
     GaussLegendreOnUnitInterval(nodes, s, g);
-    std::fill(weights.begin(), weights.end(), 0.0);
+    std::fill(weights, weights + count, 0.0);
     for (int q = 0; q < nodes; ++q)
     {
       double x[2];
@@ -143,9 +173,9 @@ double ReferenceIntegrator::SegmentColor(const double frontFeatures[2],
     }
   }
   double weightSum = 0.0;
-  for (double w : weights)
+  for (std::size_t j = 0; j < count; ++j)
   {
-    weightSum += w;
+    weightSum += weights[j];
   }
   if (!(weightSum > 0.0))
   {
