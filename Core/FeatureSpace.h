@@ -1,0 +1,113 @@
+// Plain C++ (no VTK): THE definition of the (value, gradient magnitude)
+// feature space shared by the histogram (vtkGMMHistogramFilter) and the
+// renderer's shader. See Documentation/feature-space.md; any code that
+// computes these features must give the same numbers.
+//
+// Gradient: central differences in WORLD units, indices clamped to the
+// extent, always divided by 2h (not by the clamped distance):
+//   g_x(i,j,k) = (v(min(i+1, nx-1), j, k) - v(max(i-1, 0), j, k)) * (0.5 / h_x)
+// and likewise for y and z; |g| = sqrt(g_x^2 + g_y^2 + g_z^2). On a border
+// voxel this is (v[i+1] - v[i]) / (2h): exactly what a GPU returns sampling a
+// clamp-to-edge texture at +-1 voxel around a voxel centre. An axis of one
+// voxel has zero derivative. The image direction matrix is ignored: a rotation
+// does not change |g|.
+//
+// A voxel is valid only if its value and the (up to) six neighbours its
+// gradient reads are all finite; invalid voxels are left out of the histogram.
+#ifndef etf_FeatureSpace_h
+#define etf_FeatureSpace_h
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace etf
+{
+
+/// The factors 0.5/h per axis, in the form the gradient multiplies by.
+inline void CentralDifferenceFactors(const double spacing[3], double factors[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    factors[a] = 0.5 / spacing[a];
+  }
+}
+
+/// One derivative, given the values at the clamped lower and upper neighbours.
+inline double ClampedCentralDerivative(double lower, double upper, double factor)
+{
+  return (upper - lower) * factor;
+}
+
+/// The gradient (world units) at voxel (i,j,k) of a dims[0] x dims[1] x dims[2]
+/// grid. valueAt(i,j,k) returns the voxel value as double. Returns false
+/// (gradient undefined) when a value read is not finite.
+template <typename ValueAt>
+bool ClampedCentralGradient(const ValueAt& valueAt, const int dims[3], const double factors[3],
+  int i, int j, int k, double gradient[3])
+{
+  const int index[3] = { i, j, k };
+  bool finite = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    int lo[3] = { i, j, k };
+    int hi[3] = { i, j, k };
+    lo[a] = std::max(index[a] - 1, 0);
+    hi[a] = std::min(index[a] + 1, dims[a] - 1);
+    const double vLo = valueAt(lo[0], lo[1], lo[2]);
+    const double vHi = valueAt(hi[0], hi[1], hi[2]);
+    finite = finite && std::isfinite(vLo) && std::isfinite(vHi);
+    gradient[a] = ClampedCentralDerivative(vLo, vHi, factors[a]);
+  }
+  return finite;
+}
+
+/// Gradient magnitude from the three derivatives.
+inline double GradientMagnitude(double gx, double gy, double gz)
+{
+  return std::sqrt(gx * gx + gy * gy + gz * gz);
+}
+
+/// Fast path on a strided array: value and gradient magnitude of voxel
+/// (i,j,k). strides[a] is the distance (in T elements, components included)
+/// between neighbours along axis a; base points at component c of voxel
+/// (0,0,0). Returns false when the voxel is invalid (a non-finite read).
+/// Same arithmetic as ClampedCentralGradient, so results are bit-identical.
+template <typename T>
+bool ValueAndGradientMagnitude(const T* base, const std::int64_t strides[3], const int dims[3],
+  const double factors[3], int i, int j, int k, double& value, double& gradientMagnitude)
+{
+  const int index[3] = { i, j, k };
+  const T* voxel = base + i * strides[0] + j * strides[1] + k * strides[2];
+  value = static_cast<double>(*voxel);
+  bool finite = std::isfinite(value);
+  double g[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::int64_t down = index[a] > 0 ? strides[a] : 0;
+    const std::int64_t up = index[a] + 1 < dims[a] ? strides[a] : 0;
+    const double vLo = static_cast<double>(*(voxel - down));
+    const double vHi = static_cast<double>(*(voxel + up));
+    finite = finite && std::isfinite(vLo) && std::isfinite(vHi);
+    g[a] = ClampedCentralDerivative(vLo, vHi, factors[a]);
+  }
+  gradientMagnitude = GradientMagnitude(g[0], g[1], g[2]);
+  return finite;
+}
+
+/// Histogram bin of x on [minimum, maximum] with n equal bins: bin b holds
+/// minimum + b w <= x < minimum + (b+1) w, w = (maximum - minimum) / n; x ==
+/// maximum goes to the last bin. -1 when x is outside the range.
+inline int BinIndex(double x, double minimum, double maximum, double binsPerUnit, int n)
+{
+  if (!(x >= minimum && x <= maximum))
+  {
+    return -1;
+  }
+  const int b = static_cast<int>((x - minimum) * binsPerUnit);
+  return b < n ? b : n - 1;
+}
+
+} // namespace etf
+
+#endif
