@@ -6,3 +6,11 @@ file(MAKE_DIRECTORY "${ETF_TEST_OUTPUT_DIR}")
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+
+if (ETF_WRAP_PYTHON)
+  add_test(NAME Install.PythonImport
+    COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix -DPYTHON=${Python3_EXECUTABLE}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndImport.cmake")
+  set_tests_properties(Install.PythonImport PROPERTIES LABELS "python")
+endif ()
