@@ -1,4 +1,5 @@
 set(classes
+  vtkEllipsoidalGaussianReferenceRenderer
   vtkEllipsoidalGaussianVolumeMapper)
 
 vtk_module_add_module(ETF::Rendering
