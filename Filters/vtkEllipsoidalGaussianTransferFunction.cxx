@@ -717,7 +717,7 @@ void vtkEllipsoidalGaussianTransferFunction::SetLocked(int index, bool locked)
 void vtkEllipsoidalGaussianTransferFunction::AssignAutomaticColors(int m)
 {
   const int k = this->GetNumberOfFunctions();
-  if (m < 0 || m > k)
+  if (m < 0 || (k > 0 && m > k))
   {
     vtkErrorMacro(<< "AssignAutomaticColors: m = " << m << " must lie in [0, " << k << "]");
     return;

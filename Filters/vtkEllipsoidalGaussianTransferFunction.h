@@ -21,8 +21,11 @@
  * the ETF for the mixture fitters (see ToMixture), which keep it fixed.
  *
  * Subdivide replaces ETF i by the two halves of etf::SubdivideAlongMajorAxis
- * (children at i and i+1). Both children keep the parent's peak opacity,
- * colour, visibility and locked flag, and each takes half its weight.
+ * (children at i and i+1): centers mu +- (sqrt(3)/2) r0 along the major axis,
+ * major radius r0/2, minor radius kept, so that the equal-weight pair has the
+ * parent's mean and covariance. Both children keep the parent's peak opacity,
+ * colour, visibility and locked flag, and each takes half its weight; they can
+ * be recoloured with SetColor or AssignAutomaticColors.
  *
  * Evaluation clamps a peak opacity to at most 1 - 1e-6 before taking
  * -ln(1 - alpha), so an opaque ETF has a finite extinction (about 13.8 per
