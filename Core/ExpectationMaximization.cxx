@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <thread>
 
@@ -140,6 +141,7 @@ struct Scratch
   Eigen::ArrayXd Sum;
   Eigen::ArrayXXd Offsets;      // B x d
   Eigen::ArrayXd Weighted;
+  std::vector<char> Absent; // per component: no responsibility in this block
 };
 
 /// E-step on one block plus the M-step sums of the unlocked components.
@@ -164,12 +166,17 @@ void AccumulateBlock(const ColumnSamples& samples, Eigen::Index block,
   for (std::size_t j = 0; j < k; ++j)
   {
     auto column = scratch.LogDensities.col(j).head(n);
-    if (prepared[j].LogScale == MinusInfinity)
+    // A component more than e^40 below the best one at every point of the
+    // block is below rounding there: skip it (blocks are spatially compact,
+    // see MakeColumnSamples, so most far components are skipped).
+    scratch.Absent[j] =
+      prepared[j].LogScale == MinusInfinity || (column - largest).maxCoeff() < -40.0 ? 1 : 0;
+    if (scratch.Absent[j])
     {
-      column.setZero(); // exactly 0, and no denormals from exp(-inf)
       continue;
     }
-    column = (column - largest).exp();
+    // Clamped: far smaller values would make denormals that slow the pass.
+    column = (column - largest).max(-40.0).exp();
     sum += column;
   }
   const auto weights = samples.Weights.segment(start, n);
@@ -182,6 +189,13 @@ void AccumulateBlock(const ColumnSamples& samples, Eigen::Index block,
     ComponentSums& c = sums.Components[j];
     if (!updated[j])
     {
+      continue;
+    }
+    if (scratch.Absent[j])
+    {
+      c.Mass = 0.0;
+      c.First.setZero();
+      c.Second.setZero();
       continue;
     }
     auto r = scratch.Weighted.head(n);
@@ -286,6 +300,49 @@ bool Converged(double previous, double current, double tolerance)
   return current - previous <= tolerance * std::max(1.0, std::abs(previous));
 }
 
+/// Orders points along a Morton (Z-order) curve of their first (up to three)
+/// coordinates, so that each block of the passes covers a compact region and
+/// far components can be skipped per block. Ties keep input order.
+void SortSpatially(const WeightedSamples& samples, std::vector<std::size_t>& order)
+{
+  const int d = std::min(samples.Dimension, 3);
+  const int bits = d == 1 ? 32 : (d == 2 ? 16 : 10);
+  std::vector<double> low(d, std::numeric_limits<double>::infinity());
+  std::vector<double> high(d, -std::numeric_limits<double>::infinity());
+  for (std::size_t i : order)
+  {
+    for (int a = 0; a < d; ++a)
+    {
+      low[a] = std::min(low[a], samples.Point(i)[a]);
+      high[a] = std::max(high[a], samples.Point(i)[a]);
+    }
+  }
+  const double cells = static_cast<double>((1u << bits) - 1);
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
+  keyed.reserve(order.size());
+  for (std::size_t i : order)
+  {
+    std::uint64_t key = 0;
+    for (int a = 0; a < d; ++a)
+    {
+      const double range = high[a] - low[a];
+      const std::uint64_t cell = range > 0.0
+        ? static_cast<std::uint64_t>((samples.Point(i)[a] - low[a]) / range * cells)
+        : 0;
+      for (int bit = 0; bit < bits; ++bit)
+      {
+        key |= ((cell >> bit) & 1u) << (bit * d + a);
+      }
+    }
+    keyed.emplace_back(key, i);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t r = 0; r < keyed.size(); ++r)
+  {
+    order[r] = keyed[r].second;
+  }
+}
+
 } // namespace
 
 bool MakeColumnSamples(const WeightedSamples& samples, ColumnSamples& columns)
@@ -320,20 +377,26 @@ bool MakeColumnSamples(const WeightedSamples& samples, ColumnSamples& columns)
   {
     return false;
   }
-  columns.Dimension = d;
-  columns.Coordinates.resize(used, d);
-  columns.Weights.resize(used);
-  Eigen::Index row = 0;
+  std::vector<std::size_t> order;
+  order.reserve(used);
   for (std::size_t i = 0; i < samples.Size(); ++i)
   {
     if (samples.Weights[i] > 0.0)
     {
-      for (int a = 0; a < d; ++a)
-      {
-        columns.Coordinates(row, a) = samples.Point(i)[a];
-      }
-      columns.Weights(row++) = samples.Weights[i];
+      order.push_back(i);
     }
+  }
+  SortSpatially(samples, order);
+  columns.Dimension = d;
+  columns.Coordinates.resize(used, d);
+  columns.Weights.resize(used);
+  for (Eigen::Index row = 0; row < used; ++row)
+  {
+    for (int a = 0; a < d; ++a)
+    {
+      columns.Coordinates(row, a) = samples.Point(order[row])[a];
+    }
+    columns.Weights(row) = samples.Weights[order[row]];
   }
   columns.TotalWeight = total;
   return true;
@@ -446,6 +509,7 @@ EMReport FitColumns(const ColumnSamples& samples, GaussianMixture& mixture, cons
     s.Sum.resize(BlockSize);
     s.Offsets.resize(BlockSize, d);
     s.Weighted.resize(BlockSize);
+    s.Absent.assign(k, 0);
   }
 
   const double unlockedShare = std::max(0.0, 1.0 - locked);

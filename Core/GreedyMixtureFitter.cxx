@@ -50,6 +50,8 @@ struct MixtureState
   Eigen::ArrayXd LogLocked;
   Eigen::ArrayXd LogUnlocked;
   Eigen::ArrayXd LogDensity;
+  /// w_i times the unlocked components' share of p(x_i).
+  Eigen::ArrayXd UnlockedMass;
   std::vector<int> Owner;
   double LockedWeight = 0.0;
   bool AnyLocked = false;
@@ -57,20 +59,12 @@ struct MixtureState
   double MeanLogLikelihood = 0.0;
 };
 
-/// log(exp(a) + exp(b)) for arrays where either may be -inf (not both).
+/// log(exp(a) + exp(b)) for arrays where either may be -inf (not both); the
+/// smaller term is clamped to exp(-40) of the larger, below rounding.
 Eigen::ArrayXd LogAddExp(const Eigen::ArrayXd& a, const Eigen::ArrayXd& b)
 {
   const Eigen::ArrayXd larger = a.max(b);
-  const Eigen::ArrayXd smaller = a.min(b);
-  Eigen::ArrayXd result = larger;
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-  {
-    if (smaller(i) != MinusInfinity)
-    {
-      result(i) += std::log1p(std::exp(smaller(i) - larger(i)));
-    }
-  }
-  return result;
+  return larger + (1.0 + (a.min(b) - larger).max(-40.0).exp()).log(); // vectorised log
 }
 
 /// Log of the sum of the selected columns of one block, -inf if none.
@@ -96,7 +90,7 @@ void LogSumColumns(const Eigen::ArrayXXd& logDensities, Eigen::Index n,
   {
     if (mixture[j].Locked == locked && prepared[j].LogScale != MinusInfinity)
     {
-      sum += (logDensities.col(j).head(n) - largest).exp();
+      sum += (logDensities.col(j).head(n) - largest).max(-40.0).exp(); // no denormals
     }
   }
   out = largest + sum.log();
@@ -137,6 +131,7 @@ bool ComputeState(const ColumnSamples& samples, const GaussianMixture& mixture, 
     }
   }
   state.LogDensity = LogAddExp(state.LogLocked, state.LogUnlocked);
+  state.UnlockedMass = samples.Weights * (state.LogUnlocked - state.LogDensity).max(-40.0).exp();
   state.MeanLogLikelihood = (samples.Weights * state.LogDensity).sum() / samples.TotalWeight;
   return std::isfinite(state.MeanLogLikelihood);
 }
@@ -169,8 +164,7 @@ Subset SampleSupport(const ColumnSamples& samples, const MixtureState& state, in
   double totalUnlocked = 0.0;
   for (Eigen::Index i = 0; i < samples.Size(); ++i)
   {
-    const double unlockedMass =
-      samples.Weights(i) * std::exp(state.LogUnlocked(i) - state.LogDensity(i));
+    const double unlockedMass = state.UnlockedMass(i);
     totalUnlocked += unlockedMass;
     if (state.Owner[i] == component)
     {
@@ -352,7 +346,7 @@ void PartialEM(const Subset& subset, const MixtureState& state, double totalWeig
       return;
     }
     const Eigen::ArrayXd responsibility =
-      subset.Points.Weights * (std::log(phi.Weight) + logPhi - logNew).exp();
+      subset.Points.Weights * (std::log(phi.Weight) + logPhi - logNew).max(-40.0).exp();
     Eigen::VectorXd mean;
     Eigen::MatrixXd covariance;
     double mass = 0.0;
@@ -367,7 +361,8 @@ void PartialEM(const Subset& subset, const MixtureState& state, double totalWeig
     if (state.AnyUnlocked)
     {
       const double unlockedMass =
-        (subset.Points.Weights * (logUnlockedPart - logNew).exp()).sum() + subset.OutsideUnlockedMass;
+        (subset.Points.Weights * (logUnlockedPart - logNew).max(-40.0).exp()).sum() +
+        subset.OutsideUnlockedMass;
       phi.Weight = std::min(largestWeight, share * mass / (mass + unlockedMass));
     }
   }
