@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -49,14 +50,20 @@ double Milliseconds(const std::function<void()>& work)
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-double MedianOf(int runs, const std::function<void()>& work)
+// Median wall time of several runs; cpuMs gets the median process CPU time
+// (all threads), which the other jobs sharing this machine disturb less.
+double MedianOf(int runs, const std::function<void()>& work, double& cpuMs)
 {
-  std::vector<double> times;
+  std::vector<double> times, cpu;
   for (int r = 0; r < runs; ++r)
   {
+    const std::clock_t c0 = std::clock();
     times.push_back(Milliseconds(work));
+    cpu.push_back(1000.0 * (std::clock() - c0) / CLOCKS_PER_SEC);
   }
   std::sort(times.begin(), times.end());
+  std::sort(cpu.begin(), cpu.end());
+  cpuMs = cpu[cpu.size() / 2];
   return times[times.size() / 2];
 }
 
@@ -167,10 +174,35 @@ int main(int argc, char* argv[])
   filter->SetInputData(engine);
   filter->SetNumberOfBins(bins, bins);
   filter->FitMixtureOff();
-  const double ours = MedianOf(runs, [&] {
-    filter->Modified();
-    filter->Update();
-  });
+  double oursCpu = 0.0, stockCpu = 0.0;
+  const double ours = MedianOf(
+    runs,
+    [&] {
+      filter->Modified();
+      filter->Update();
+    },
+    oursCpu);
+
+  // The same with the range given (no range pass), to split the cost.
+  vtkNew<vtkGMMHistogramFilter> ranged;
+  ranged->SetInputData(engine);
+  ranged->SetNumberOfBins(bins, bins);
+  ranged->FitMixtureOff();
+  {
+    double r[2];
+    filter->GetUsedRange(0, r);
+    ranged->SetRange(0, r[0], r[1]);
+    filter->GetUsedRange(1, r);
+    ranged->SetRange(1, r[0], r[1]);
+  }
+  double rangedCpu = 0.0;
+  const double rangedWall = MedianOf(
+    runs,
+    [&] {
+      ranged->Modified();
+      ranged->Update();
+    },
+    rangedCpu);
 
   vtkNew<vtkImageCast> cast;
   cast->SetInputData(engine);
@@ -194,7 +226,7 @@ int main(int argc, char* argv[])
     accumulate->SetComponentOrigin(r0[0], r1[0], 0.0);
     accumulate->SetComponentSpacing((r0[1] - r0[0]) / bins, (r1[1] - r1[0]) / bins, 1.0);
     accumulate->Update();
-  });
+  }, stockCpu);
 
   // Same histogram? (vtkImageAccumulate drops x == max, which we keep in the last bin.)
   vtkDataArray* a = filter->GetOutput()->GetPointData()->GetScalars();
@@ -221,7 +253,10 @@ int main(int argc, char* argv[])
   const double paperOne[4] = { 413, 795, 1301, 2289 };
   const double paperMulti[4] = { 413, 262, 273, 293 };
   std::vector<Row> rows;
-  rows.push_back({ "histogram 256x256 (median of 5)", ours, stock, "stock VTK pipeline" });
+  rows.push_back({ "histogram 256x256, wall (median of 5)", ours, stock, "stock VTK pipeline" });
+  rows.push_back({ "histogram 256x256, CPU all threads", oursCpu, stockCpu, "stock VTK pipeline" });
+  rows.push_back({ "histogram, range given, wall", rangedWall, stock, "stock VTK pipeline" });
+  rows.push_back({ "histogram, range given, CPU", rangedCpu, stockCpu, "stock VTK pipeline" });
 
   std::ofstream mixtures(outDir + "/engine_mixtures.csv");
   mixtures << "mode,k,component,weight,mean0,mean1,cov00,cov01,cov11,time_ms,bin_mean_loglik\n";

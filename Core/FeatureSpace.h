@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace etf
 {
@@ -93,6 +94,52 @@ bool ValueAndGradientMagnitude(const T* base, const std::int64_t strides[3], con
   }
   gradientMagnitude = GradientMagnitude(g[0], g[1], g[2]);
   return finite;
+}
+
+/// Visits every voxel of row (j, k): visit(value, gradientMagnitude, valid).
+/// Same numbers as ValueAndGradientMagnitude, with the clamping tests hoisted
+/// out of the interior of the row.
+template <typename T, typename Visit>
+void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
+  const double factors[3], int j, int k, Visit&& visit)
+{
+  const int nx = dims[0];
+  double v, g;
+  const bool interiorRow = j > 0 && j + 1 < dims[1] && k > 0 && k + 1 < dims[2] && nx >= 3;
+  if (!interiorRow)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const bool valid = ValueAndGradientMagnitude(base, strides, dims, factors, i, j, k, v, g);
+      visit(v, g, valid);
+    }
+    return;
+  }
+  bool valid = ValueAndGradientMagnitude(base, strides, dims, factors, 0, j, k, v, g);
+  visit(v, g, valid);
+  const T* row = base + strides[1] * j + strides[2] * k;
+  const std::int64_t sx = strides[0], sy = strides[1], sz = strides[2];
+  for (int i = 1; i + 1 < nx; ++i)
+  {
+    const T* q = row + i * sx;
+    const double lo[3] = { static_cast<double>(q[-sx]), static_cast<double>(q[-sy]), static_cast<double>(q[-sz]) };
+    const double hi[3] = { static_cast<double>(q[sx]), static_cast<double>(q[sy]), static_cast<double>(q[sz]) };
+    v = static_cast<double>(*q);
+    g = GradientMagnitude(ClampedCentralDerivative(lo[0], hi[0], factors[0]),
+      ClampedCentralDerivative(lo[1], hi[1], factors[1]), ClampedCentralDerivative(lo[2], hi[2], factors[2]));
+    valid = true;
+    if (std::is_floating_point<T>::value)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        valid = valid && std::isfinite(lo[a]) && std::isfinite(hi[a]);
+      }
+      valid = valid && std::isfinite(v);
+    }
+    visit(v, g, valid);
+  }
+  valid = ValueAndGradientMagnitude(base, strides, dims, factors, nx - 1, j, k, v, g);
+  visit(v, g, valid);
 }
 
 /// Histogram bin of x on [minimum, maximum] with n equal bins: bin b holds

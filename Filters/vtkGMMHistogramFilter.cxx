@@ -51,10 +51,10 @@ struct ValueGradientSource
   int Dims[3];
   double Factors[3];
 
-  bool Features(int i, int j, int k, double f[2]) const
+  template <typename Visit>
+  void VisitRow(int j, int k, Visit&& visit) const
   {
-    return etf::ValueAndGradientMagnitude(
-      this->Base, this->Strides, this->Dims, this->Factors, i, j, k, f[0], f[1]);
+    etf::ForEachVoxelInRow(this->Base, this->Strides, this->Dims, this->Factors, j, k, visit);
   }
 };
 
@@ -88,6 +88,17 @@ struct TwoFieldSource
     f[1] = FeatureOf(this->Arrays[1], this->Components[1], id);
     return std::isfinite(f[0]) && std::isfinite(f[1]);
   }
+
+  template <typename Visit>
+  void VisitRow(int j, int k, Visit&& visit) const
+  {
+    double f[2];
+    for (int i = 0; i < this->Dims[0]; ++i)
+    {
+      const bool valid = this->Features(i, j, k, f);
+      visit(f[0], f[1], valid);
+    }
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -113,25 +124,26 @@ struct RangeFunctor
   void operator()(vtkIdType kBegin, vtkIdType kEnd)
   {
     LocalRange& r = this->Local.Local();
-    double f[2];
+    double lo0 = r.Min[0], hi0 = r.Max[0], lo1 = r.Min[1], hi1 = r.Max[1];
     for (int k = static_cast<int>(kBegin); k < static_cast<int>(kEnd); ++k)
     {
       for (int j = 0; j < this->Src.Dims[1]; ++j)
       {
-        for (int i = 0; i < this->Src.Dims[0]; ++i)
-        {
-          if (!this->Src.Features(i, j, k, f))
+        this->Src.VisitRow(j, k, [&](double f0, double f1, bool valid) {
+          if (valid)
           {
-            continue;
+            lo0 = std::min(lo0, f0);
+            hi0 = std::max(hi0, f0);
+            lo1 = std::min(lo1, f1);
+            hi1 = std::max(hi1, f1);
           }
-          for (int a = 0; a < 2; ++a)
-          {
-            r.Min[a] = std::min(r.Min[a], f[a]);
-            r.Max[a] = std::max(r.Max[a], f[a]);
-          }
-        }
+        });
       }
     }
+    r.Min[0] = lo0;
+    r.Max[0] = hi0;
+    r.Min[1] = lo1;
+    r.Max[1] = hi1;
   }
   void Reduce()
   {
@@ -184,29 +196,33 @@ struct HistogramFunctor
   {
     LocalHistogram& h = this->Local.Local();
     vtkIdType* counts = h.Counts.data();
-    double f[2];
+    vtkIdType skipped = 0, outOfRange = 0;
+    const double min0 = this->Range[0][0], max0 = this->Range[0][1], scale0 = this->BinsPerUnit[0];
+    const double min1 = this->Range[1][0], max1 = this->Range[1][1], scale1 = this->BinsPerUnit[1];
+    const int n0 = this->Bins[0], n1 = this->Bins[1];
     for (int k = static_cast<int>(kBegin); k < static_cast<int>(kEnd); ++k)
     {
       for (int j = 0; j < this->Src.Dims[1]; ++j)
       {
-        for (int i = 0; i < this->Src.Dims[0]; ++i)
-        {
-          if (!this->Src.Features(i, j, k, f))
+        this->Src.VisitRow(j, k, [&](double f0, double f1, bool valid) {
+          if (!valid)
           {
-            ++h.Skipped;
-            continue;
+            ++skipped;
+            return;
           }
-          const int b0 = etf::BinIndex(f[0], this->Range[0][0], this->Range[0][1], this->BinsPerUnit[0], this->Bins[0]);
-          const int b1 = etf::BinIndex(f[1], this->Range[1][0], this->Range[1][1], this->BinsPerUnit[1], this->Bins[1]);
+          const int b0 = etf::BinIndex(f0, min0, max0, scale0, n0);
+          const int b1 = etf::BinIndex(f1, min1, max1, scale1, n1);
           if (b0 < 0 || b1 < 0)
           {
-            ++h.OutOfRange;
-            continue;
+            ++outOfRange;
+            return;
           }
-          ++counts[b0 + static_cast<std::size_t>(this->Bins[0]) * b1];
-        }
+          ++counts[b0 + static_cast<std::size_t>(n0) * b1];
+        });
       }
     }
+    h.Skipped += skipped;
+    h.OutOfRange += outOfRange;
   }
   void Reduce()
   {
