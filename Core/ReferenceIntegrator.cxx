@@ -231,8 +231,21 @@ void ReferenceIntegrator::IntegrateInterval(
   Sample middle;
   this->SampleAt(state, 0.5 * (front.T + back.T), middle);
   const double whole = this->SegmentOpticalDepth(front.Features, back.Features, length);
-  const double halves = this->SegmentOpticalDepth(front.Features, middle.Features, 0.5 * length) +
-    this->SegmentOpticalDepth(middle.Features, back.Features, 0.5 * length);
+  // The halves' per-ETF depths are kept: the mean-colour composite reuses them.
+  const std::size_t count = this->Functions.size();
+  const bool keepDepths = this->ColorQuadratureNodes < 2 && count <= 32;
+  double firstDepths[32], secondDepths[32];
+  double halves;
+  if (keepDepths)
+  {
+    halves = this->FunctionDepths(front.Features, middle.Features, 0.5 * length, firstDepths) +
+      this->FunctionDepths(middle.Features, back.Features, 0.5 * length, secondDepths);
+  }
+  else
+  {
+    halves = this->SegmentOpticalDepth(front.Features, middle.Features, 0.5 * length) +
+      this->SegmentOpticalDepth(middle.Features, back.Features, 0.5 * length);
+  }
   // The allowed error per sub-step scales with its length, so the ray's total
   // optical-depth error stays near Tolerance * length / MaximumStep.
   const double allowed = this->Tolerance * length / this->MaximumStep;
@@ -259,8 +272,54 @@ void ReferenceIntegrator::IntegrateInterval(
     }
     return;
   }
+  if (keepDepths)
+  {
+    this->CompositeDepths(state, firstDepths);
+    this->CompositeDepths(state, secondDepths);
+    return;
+  }
   this->Composite(state, front.Features, middle.Features, 0.5 * length);
   this->Composite(state, middle.Features, back.Features, 0.5 * length);
+}
+
+double ReferenceIntegrator::FunctionDepths(
+  const double front[2], const double back[2], double length, double* depths) const
+{
+  double total = 0.0;
+  for (std::size_t j = 0; j < this->Functions.size(); ++j)
+  {
+    const ReferenceFunction& f = this->Functions[j];
+    depths[j] = f.Extinction > 0.0 ? f.Extinction * length * FunctionUnitIntegral(f, front, back) : 0.0;
+    total += depths[j];
+  }
+  return total;
+}
+
+void ReferenceIntegrator::CompositeDepths(RayState& state, const double* depths) const
+{
+  // The mean-colour sub-step (the same as SegmentColor with no quadrature).
+  double total = 0.0;
+  double emitted[3] = { 0.0, 0.0, 0.0 };
+  for (std::size_t j = 0; j < this->Functions.size(); ++j)
+  {
+    total += depths[j];
+    for (int c = 0; c < 3; ++c)
+    {
+      emitted[c] += depths[j] * this->Functions[j].Color[c];
+    }
+  }
+  ++state.SubSteps;
+  if (!(total > 0.0))
+  {
+    return;
+  }
+  const double opacity = -std::expm1(-total);
+  for (int c = 0; c < 3; ++c)
+  {
+    state.Color[c] += state.Transmittance * opacity * emitted[c] / total;
+  }
+  state.OpticalDepth += total;
+  state.Transmittance = std::exp(-state.OpticalDepth);
 }
 
 ReferenceRayResult ReferenceIntegrator::Integrate(const FeatureSampler& sampler,

@@ -114,6 +114,8 @@ private:
   void SampleAt(const RayState& state, double t, Sample& sample) const;
   void IntegrateInterval(RayState& state, const Sample& front, const Sample& back, int depth) const;
   void Composite(RayState& state, const double front[2], const double back[2], double length) const;
+  double FunctionDepths(const double front[2], const double back[2], double length, double* depths) const;
+  void CompositeDepths(RayState& state, const double* depths) const;
 
   std::vector<ReferenceFunction> Functions;
   double MaximumStep = 0.25;
