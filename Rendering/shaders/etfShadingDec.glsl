@@ -1,0 +1,199 @@
+// Classification and compositing with ellipsoidal Gaussian transfer functions.
+// Prepended by the mapper: ETF_MODE (0 analytic, 1 numerical table, 2 point
+// sampled), ETF_TWO_FIELDS (features = components 0 and 1 instead of value and
+// gradient magnitude), ETF_SKIPPING (empty-space skipping over a block grid),
+// ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
+// functions of etfSegmentIntegral.glsl. The uniforms etf_* are the mapper's
+// custom uniforms (VTK declares them with the other custom uniforms): changing them
+// needs no shader rebuild.
+
+vec3 etf_textureSize;    // texels per axis
+vec3 etf_voxelStep;      // one voxel in texture coordinates
+vec2 etf_previousFeature;
+bool etf_hasPrevious;
+float etf_segmentLength; // world length of one ray step
+float etf_logSegmentLength;
+
+// Texture value to data units (the texture keeps GL's normalisation).
+float etf_fetchComponent0(vec3 p)
+{
+  return texture3D(in_volume[0], p).r * etf_valueMap.x + etf_valueMap.y;
+}
+
+// Feature vector at p (texture coordinates): (value, |gradient|) with the
+// gradient by central differences one voxel away along each axis, positions
+// clamped to the voxel-centre box, divided by 2 spacing (world units);
+// or (component 0, component 1) in two-field mode, with no gradient fetch.
+vec2 etf_features(vec3 p)
+{
+#ifdef ETF_TWO_FIELDS
+  vec2 t = texture3D(in_volume[0], p).rg;
+  return vec2(t.x * etf_valueMap.x + etf_valueMap.y, t.y * etf_valueMap.z + etf_valueMap.w);
+#else
+  vec3 lo = in_texMin[0];
+  vec3 hi = in_texMax[0];
+  vec3 ex = vec3(etf_voxelStep.x, 0.0, 0.0);
+  vec3 ey = vec3(0.0, etf_voxelStep.y, 0.0);
+  vec3 ez = vec3(0.0, 0.0, etf_voxelStep.z);
+  vec3 difference;
+  difference.x = texture3D(in_volume[0], clamp(p + ex, lo, hi)).r -
+    texture3D(in_volume[0], clamp(p - ex, lo, hi)).r;
+  difference.y = texture3D(in_volume[0], clamp(p + ey, lo, hi)).r -
+    texture3D(in_volume[0], clamp(p - ey, lo, hi)).r;
+  difference.z = texture3D(in_volume[0], clamp(p + ez, lo, hi)).r -
+    texture3D(in_volume[0], clamp(p - ez, lo, hi)).r;
+  vec3 gradient = difference * etf_valueMap.x / (2.0 * in_cellSpacing[0]);
+  return vec2(etf_fetchComponent0(p), length(gradient));
+#endif
+}
+
+// Whitened coordinates z = W (x - mu), W row-major in a vec4.
+vec2 etf_whiten(int j, vec2 x)
+{
+  vec2 dx = x - etf_center[j];
+  vec4 w = etf_whitening[j];
+  return vec2(w.x * dx.x + w.y * dx.y, w.z * dx.x + w.w * dx.y);
+}
+
+#if ETF_MODE == 1
+// erf from a table of ETF_ERF_TABLE_SIZE samples over
+// [-ETF_ERF_TABLE_RANGE, ETF_ERF_TABLE_RANGE], linear interpolation, clamped.
+float etf_erfTableLookup(float x)
+{
+  float last = float(ETF_ERF_TABLE_SIZE - 1);
+  float f = clamp((x + ETF_ERF_TABLE_RANGE) / (2.0 * ETF_ERF_TABLE_RANGE) * last, 0.0, last);
+  int i = int(min(floor(f), last - 1.0));
+  float w = f - float(i);
+  return mix(etf_erfTable[i], etf_erfTable[i + 1], w);
+}
+
+float etf_unitSegmentIntegralTable(vec2 a, vec2 b)
+{
+  vec2 d = b - a;
+  float len2 = dot(d, d);
+  float shortLength = etf_shortSegmentLength();
+  if (len2 < shortLength * shortLength)
+  {
+    return etf_shortSegmentIntegral(a.x, a.y, b.x, b.y);
+  }
+  float len = sqrt(len2);
+  float u0 = dot(a, d) / (len * 1.41421356237);
+  float u1 = u0 + len / 1.41421356237;
+  float cross = a.x * d.y - a.y * d.x;
+  float closest = cross * cross / len2;
+  float value = 1.25331413732 / len * exp(-0.5 * closest) *
+    (etf_erfTableLookup(u1) - etf_erfTableLookup(u0));
+  return max(value, 0.0);
+}
+#endif
+
+// Composite an emission-absorption contribution: optical depth and the
+// depth-weighted colour sum; never lets NaN or Inf reach g_fragColor.
+void etf_composite(float opticalDepth, vec3 weightedColor)
+{
+  if (!(opticalDepth > 0.0) || opticalDepth > 1e30)
+  {
+    return;
+  }
+  float alpha = 1.0 - exp(-opticalDepth);
+  vec3 color = clamp(weightedColor / opticalDepth, 0.0, 1.0);
+  float remaining = 1.0 - g_fragColor.a;
+  g_fragColor.rgb += remaining * alpha * color;
+  g_fragColor.a += remaining * alpha;
+}
+
+#if ETF_MODE == 2
+// Post-classification at one sample: opacity 1 - exp(-D sum_j tau_j g_j(x)).
+void etf_compositeSample(vec2 x)
+{
+  float depth = 0.0;
+  vec3 weighted = vec3(0.0);
+  for (int j = 0; j < ETF_MAX_FUNCTIONS; ++j)
+  {
+    if (j >= etf_count)
+    {
+      break;
+    }
+    vec2 z = etf_whiten(j, x);
+    float r = etf_tau[j] * etf_segmentLength * exp(-0.5 * dot(z, z));
+    depth += r;
+    weighted += r * etf_color[j];
+  }
+  etf_composite(depth, weighted);
+}
+#else
+// Pre-integrated segment between features f (front) and b (back), taken as
+// linear: R_j = tau_j D UnitSegmentIntegral(W_j (f - mu_j), W_j (b - mu_j)).
+// An ETF whose closest approach keeps tau_j D exp(-C/2) below 2^-24 is culled.
+void etf_compositeSegment(vec2 f, vec2 b)
+{
+  float depth = 0.0;
+  vec3 weighted = vec3(0.0);
+  for (int j = 0; j < ETF_MAX_FUNCTIONS; ++j)
+  {
+    if (j >= etf_count)
+    {
+      break;
+    }
+    vec2 za = etf_whiten(j, f);
+    vec2 zb = etf_whiten(j, b);
+    float closest = etf_closestApproachSquared(za.x, za.y, zb.x, zb.y);
+    if (0.5 * closest > etf_logTau[j] + etf_logSegmentLength + 16.6355)
+    {
+      continue;
+    }
+#if ETF_MODE == 1
+    float unitIntegral = etf_unitSegmentIntegralTable(za, zb);
+#else
+    float unitIntegral = etf_unitSegmentIntegralAnalytic(za.x, za.y, zb.x, zb.y);
+#endif
+    float r = etf_tau[j] * etf_segmentLength * unitIntegral;
+    depth += r;
+    weighted += r * etf_color[j];
+  }
+  etf_composite(depth, weighted);
+}
+#endif
+
+#ifdef ETF_SKIPPING
+// Empty-space skipping. The block grid covers voxel coordinates
+// v = p * textureSize - 0.5 in blocks of etf_blockSize voxels; a set bit in
+// etf_blockWords marks a block some visible ETF may reach.
+ivec3 etf_blockOf(vec3 p)
+{
+  vec3 v = p * etf_textureSize - 0.5;
+  vec3 b = clamp(floor(v / etf_blockSize), vec3(0.0), etf_blockCount - 1.0);
+  return ivec3(b);
+}
+
+bool etf_blockActive(ivec3 b)
+{
+  ivec3 n = ivec3(etf_blockCount);
+  int index = b.x + n.x * (b.y + n.y * b.z);
+  int word = etf_blockWords[index / 32];
+  return ((word >> (index - 32 * (index / 32))) & 1) != 0;
+}
+
+// Whole ray steps that keep p inside block b (0 if none): moving by them
+// keeps the sample phase, so the image with skipping matches the one without.
+float etf_stepsInsideBlock(vec3 p, ivec3 b)
+{
+  vec3 lo = (vec3(b) * etf_blockSize + 0.5) / etf_textureSize;
+  vec3 hi = ((vec3(b) + 1.0) * etf_blockSize + 0.5) / etf_textureSize;
+  lo = max(lo, in_texMin[0]);
+  hi = min(hi, in_texMax[0]);
+  float steps = 1e30;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (g_dirStep[i] > 0.0)
+    {
+      steps = min(steps, (hi[i] - p[i]) / g_dirStep[i]);
+    }
+    else if (g_dirStep[i] < 0.0)
+    {
+      steps = min(steps, (lo[i] - p[i]) / g_dirStep[i]);
+    }
+  }
+  return max(floor(steps), 0.0);
+}
+#endif

@@ -1,0 +1,38 @@
+    // One ray sample: classify the segment from the previous sample to this
+    // one (or this sample alone when point sampled) and composite front to back.
+    if (!g_skip)
+    {
+#if ETF_MODE == 2
+      etf_compositeSample(etf_features(g_dataPos));
+#else
+      vec2 etf_feature = etf_features(g_dataPos);
+      if (etf_hasPrevious)
+      {
+        etf_compositeSegment(etf_previousFeature, etf_feature);
+      }
+      etf_previousFeature = etf_feature;
+      etf_hasPrevious = true;
+#endif
+#ifdef ETF_SKIPPING
+      ivec3 etf_block = etf_blockOf(g_dataPos);
+      if (!etf_blockActive(etf_block))
+      {
+        // Leap to the last sample inside this inactive block; the segments
+        // jumped over lie inside it and carry less than the skipping bound.
+        float etf_leap = min(etf_stepsInsideBlock(g_dataPos, etf_block),
+          max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
+        if (etf_leap >= 1.0)
+        {
+          g_dataPos += etf_leap * g_dirStep;
+          g_currentT += etf_leap;
+#if ETF_MODE != 2
+          etf_previousFeature = etf_features(g_dataPos);
+#endif
+        }
+      }
+#endif
+    }
+    else
+    {
+      etf_hasPrevious = false;
+    }

@@ -1,0 +1,227 @@
+#include "vtkEllipsoidalGaussianVolumeBlocks.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// min over t in [lo, hi] of p t^2 + 2 q t + r (p > 0), the 1D edge problem.
+double MinimumQuadraticOnInterval(double p, double q, double r, double lo, double hi)
+{
+  double t = p > 0.0 ? std::min(std::max(-q / p, lo), hi) : (q > 0.0 ? lo : hi);
+  return p * t * t + 2.0 * q * t + r;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double vtkEllipsoidalGaussianVolumeBlocks::MaximumGaussianOverBox(
+  const double center[2], const double w[4], const double lo[2], const double hi[2])
+{
+  if (center[0] >= lo[0] && center[0] <= hi[0] && center[1] >= lo[1] && center[1] <= hi[1])
+  {
+    return 1.0;
+  }
+  // P = W^T W; q(x) = (x - mu)^T P (x - mu) is convex with its minimum outside
+  // the box, so the box minimum lies on one of the four edges.
+  const double p00 = w[0] * w[0] + w[2] * w[2];
+  const double p01 = w[0] * w[1] + w[2] * w[3];
+  const double p11 = w[1] * w[1] + w[3] * w[3];
+  double best = std::numeric_limits<double>::infinity();
+  for (int side = 0; side < 2; ++side)
+  {
+    // Edges with feature 0 fixed: t = x1 - mu1 free.
+    double d0 = (side == 0 ? lo[0] : hi[0]) - center[0];
+    best = std::min(best,
+      MinimumQuadraticOnInterval(
+        p11, p01 * d0, p00 * d0 * d0, lo[1] - center[1], hi[1] - center[1]));
+    // Edges with feature 1 fixed: t = x0 - mu0 free.
+    double d1 = (side == 0 ? lo[1] : hi[1]) - center[1];
+    best = std::min(best,
+      MinimumQuadraticOnInterval(
+        p00, p01 * d1, p11 * d1 * d1, lo[0] - center[0], hi[0] - center[0]));
+  }
+  return std::exp(-0.5 * std::max(best, 0.0));
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeBlocks::GetBlockCounts(int counts[3]) const
+{
+  std::copy(this->Counts, this->Counts + 3, counts);
+}
+
+int vtkEllipsoidalGaussianVolumeBlocks::GetNumberOfBlocks() const
+{
+  return this->Counts[0] * this->Counts[1] * this->Counts[2];
+}
+
+bool vtkEllipsoidalGaussianVolumeBlocks::IsActive(int block) const
+{
+  return ((this->Words[block / 32] >> (block % 32)) & 1) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeBlocks::Update(
+  vtkImageData* input, vtkDataArray* scalars, bool twoFields)
+{
+  if (scalars == this->BuiltScalars && scalars->GetMTime() == this->BuiltScalarsMTime &&
+    input->GetMTime() == this->BuiltInputMTime && twoFields == this->BuiltTwoFields)
+  {
+    return false;
+  }
+  this->ComputeBoxes(input, scalars, twoFields);
+  this->BuiltScalars = scalars;
+  this->BuiltScalarsMTime = scalars->GetMTime();
+  this->BuiltInputMTime = input->GetMTime();
+  this->BuiltTwoFields = twoFields;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
+  vtkImageData* input, vtkDataArray* scalars, bool twoFields)
+{
+  int dims[3];
+  input->GetDimensions(dims);
+  double spacing[3];
+  input->GetSpacing(spacing);
+  const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+
+  this->BlockSize = 8;
+  auto countFor = [&](int b, int axis) { return std::max(1, (dims[axis] - 1 + b - 1) / b); };
+  while (static_cast<long long>(countFor(this->BlockSize, 0)) * countFor(this->BlockSize, 1) *
+      countFor(this->BlockSize, 2) >
+    32LL * MaximumWords)
+  {
+    this->BlockSize *= 2;
+  }
+  const int b = this->BlockSize;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->Counts[axis] = countFor(b, axis);
+  }
+  this->BlockDiagonal =
+    b * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
+
+  std::vector<float> c0(n), c1(twoFields ? n : 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    c0[i] = static_cast<float>(scalars->GetComponent(i, 0));
+    if (twoFields)
+    {
+      c1[i] = static_cast<float>(scalars->GetComponent(i, 1));
+    }
+  }
+  auto at = [&](int i, int j, int k) {
+    return c0[i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k)];
+  };
+
+  const int nb = this->GetNumberOfBlocks();
+  this->Boxes.assign(4 * static_cast<size_t>(nb), 0.0f);
+  for (int bk = 0; bk < this->Counts[2]; ++bk)
+  {
+    for (int bj = 0; bj < this->Counts[1]; ++bj)
+    {
+      for (int bi = 0; bi < this->Counts[0]; ++bi)
+      {
+        // Voxels b*B .. (b+1)*B are the corners of the block's cells; one more
+        // on each side covers rounding at block faces.
+        int lo[3] = { bi * b - 1, bj * b - 1, bk * b - 1 };
+        int hi[3] = { (bi + 1) * b + 1, (bj + 1) * b + 1, (bk + 1) * b + 1 };
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::max(lo[a], 0);
+          hi[a] = std::min(hi[a], dims[a] - 1);
+        }
+        float f0lo = std::numeric_limits<float>::max(), f0hi = -f0lo;
+        float f1lo = f0lo, f1hi = -f0lo;
+        float glo[3] = { f0lo, f0lo, f0lo }, ghi[3] = { -f0lo, -f0lo, -f0lo };
+        float gmax = 0.0f;
+        for (int k = lo[2]; k <= hi[2]; ++k)
+        {
+          for (int j = lo[1]; j <= hi[1]; ++j)
+          {
+            for (int i = lo[0]; i <= hi[0]; ++i)
+            {
+              const vtkIdType id =
+                i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+              f0lo = std::min(f0lo, c0[id]);
+              f0hi = std::max(f0hi, c0[id]);
+              if (twoFields)
+              {
+                f1lo = std::min(f1lo, c1[id]);
+                f1hi = std::max(f1hi, c1[id]);
+                continue;
+              }
+              float g[3];
+              g[0] = static_cast<float>((at(std::min(i + 1, dims[0] - 1), j, k) -
+                                          at(std::max(i - 1, 0), j, k)) /
+                (2.0 * spacing[0]));
+              g[1] = static_cast<float>((at(i, std::min(j + 1, dims[1] - 1), k) -
+                                          at(i, std::max(j - 1, 0), k)) /
+                (2.0 * spacing[1]));
+              g[2] = static_cast<float>((at(i, j, std::min(k + 1, dims[2] - 1)) -
+                                          at(i, j, std::max(k - 1, 0))) /
+                (2.0 * spacing[2]));
+              for (int a = 0; a < 3; ++a)
+              {
+                glo[a] = std::min(glo[a], g[a]);
+                ghi[a] = std::max(ghi[a], g[a]);
+              }
+              gmax = std::max(gmax, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+            }
+          }
+        }
+        if (!twoFields)
+        {
+          // |g| >= distance from the origin to the box of gradient components.
+          double near2 = 0.0;
+          for (int a = 0; a < 3; ++a)
+          {
+            double d = glo[a] > 0.0f ? glo[a] : (ghi[a] < 0.0f ? -ghi[a] : 0.0);
+            near2 += d * d;
+          }
+          f1lo = static_cast<float>(std::sqrt(near2));
+          f1hi = gmax;
+        }
+        const int block = bi + this->Counts[0] * (bj + this->Counts[1] * bk);
+        float* box = &this->Boxes[4 * static_cast<size_t>(block)];
+        // Widen by a float ulp-scale margin: the GPU interpolates in float.
+        const float m0 = 1e-4f * (std::abs(f0lo) + std::abs(f0hi)) + 1e-6f;
+        const float m1 = 1e-4f * (std::abs(f1lo) + std::abs(f1hi)) + 1e-6f;
+        box[0] = f0lo - m0;
+        box[1] = f0hi + m0;
+        box[2] = f1lo - m1;
+        box[3] = f1hi + m1;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
+  const std::vector<Gaussian>& gaussians, double opticalDepth)
+{
+  std::fill(this->Words.begin(), this->Words.end(), 0);
+  this->ActiveBlocks = 0;
+  const int nb = this->GetNumberOfBlocks();
+  for (int block = 0; block < nb; ++block)
+  {
+    const float* box = this->GetBox(block);
+    const double lo[2] = { box[0], box[2] };
+    const double hi[2] = { box[1], box[3] };
+    double depth = 0.0;
+    for (const Gaussian& g : gaussians)
+    {
+      depth += g.Tau * this->BlockDiagonal * MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
+    }
+    if (depth > opticalDepth)
+    {
+      this->Words[block / 32] |= static_cast<int>(1u << (block % 32));
+      ++this->ActiveBlocks;
+    }
+  }
+}

@@ -1,0 +1,77 @@
+/**
+ * @class   vtkEllipsoidalGaussianVolumeBlocks
+ * @brief   block grid of feature bounding boxes for empty-space skipping
+ *
+ * Private helper of vtkEllipsoidalGaussianVolumeMapper (not wrapped). The
+ * volume is cut into blocks of B^3 voxel cells (B = 8, doubled until there are
+ * at most 32768 blocks). Each block keeps the bounding box, in feature space,
+ * of every feature a trilinear sample inside it can take: the value range and
+ * a gradient-magnitude range over the block's voxels padded by one voxel on
+ * each side. The gradient at a sample is the trilinear interpolation of the
+ * voxel-centre central differences (clamped indices), so its magnitude lies
+ * between the distance from the origin to the box of the voxel gradient
+ * components and the largest voxel gradient magnitude.
+ *
+ * A block is active when sum_j tau_j diag max_{box} g_j exceeds the optical
+ * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, diag the block's
+ * world diagonal: the longest chord a ray can skip through it).
+ */
+#ifndef vtkEllipsoidalGaussianVolumeBlocks_h
+#define vtkEllipsoidalGaussianVolumeBlocks_h
+
+#include "vtkType.h" // For vtkMTimeType
+
+#include <vector> // For std::vector
+
+class vtkDataArray;
+class vtkImageData;
+
+class vtkEllipsoidalGaussianVolumeBlocks
+{
+public:
+  /** The most 32-bit words of block flags (the shader's uniform array size). */
+  static constexpr int MaximumWords = 1024;
+
+  struct Gaussian
+  {
+    double Center[2];
+    double Whitening[4]; // row-major, W^T W = Sigma^-1
+    double Tau;          // extinction per world unit at the centre
+  };
+
+  /** Rebuild the boxes if the input changed; returns true when rebuilt. */
+  bool Update(vtkImageData* input, vtkDataArray* scalars, bool twoFields);
+
+  /** Set the active flags for these Gaussians; opticalDepth is the per-block bound. */
+  void ComputeActiveFlags(const std::vector<Gaussian>& gaussians, double opticalDepth);
+
+  /** max over the box [lo, hi] of exp(-|W (x - center)|^2 / 2), exact. */
+  static double MaximumGaussianOverBox(
+    const double center[2], const double whitening[4], const double lo[2], const double hi[2]);
+
+  int GetBlockSize() const { return this->BlockSize; }
+  void GetBlockCounts(int counts[3]) const;
+  int GetNumberOfBlocks() const;
+  int GetNumberOfActiveBlocks() const { return this->ActiveBlocks; }
+  /** Always MaximumWords words; bit (i % 32) of word i / 32 is block i. */
+  const std::vector<int>& GetActiveWords() const { return this->Words; }
+  /** Feature box of a block: (min0, max0, min1, max1). */
+  const float* GetBox(int block) const { return &this->Boxes[4 * block]; }
+  bool IsActive(int block) const;
+
+private:
+  void ComputeBoxes(vtkImageData* input, vtkDataArray* scalars, bool twoFields);
+
+  vtkDataArray* BuiltScalars = nullptr;
+  vtkMTimeType BuiltScalarsMTime = 0;
+  vtkMTimeType BuiltInputMTime = 0;
+  bool BuiltTwoFields = false;
+  int BlockSize = 8;
+  int Counts[3] = { 0, 0, 0 };
+  double BlockDiagonal = 0.0;
+  int ActiveBlocks = 0;
+  std::vector<float> Boxes;
+  std::vector<int> Words = std::vector<int>(MaximumWords, 0);
+};
+
+#endif
