@@ -72,7 +72,11 @@ public:
   void RemoveAllFunctions();
 
   ///@{
-  /** Read access; an index out of range gives vtkErrorMacro and zeros. */
+  /**
+   * Read access; an index out of range gives vtkErrorMacro and zeros. GetRadii
+   * gives the standard deviations along the principal axes (major first),
+   * GetAngle the major axis direction in degrees, in (-90, 90].
+   */
   void GetCenter(int index, double center[2]) const;
   void GetCovariance(int index, double covariance[3]) const;
   void GetRadii(int index, double radii[2]) const;
@@ -89,7 +93,13 @@ public:
   ///@}
 
   ///@{
-  /** Edits. Each is one undoable step. */
+  /**
+   * Edits. Each is one undoable step. Rotate turns the covariance about the
+   * center (degrees, counter-clockwise); Scale multiplies the major and minor
+   * radii (factors > 0); SetPeakOpacity clamps to [0, 1] (NaN is an error);
+   * SetColor needs components in [0, 1]. Subdivide returns the index of the
+   * second child (or -1).
+   */
   void SetCenter(int index, double x, double y);
   void Translate(int index, double dx, double dy);
   void SetCovariance(int index, const double covariance[3]);
@@ -146,7 +156,8 @@ public:
 #ifndef __VTK_WRAP__
   /** Replace all ETFs by a fitted mixture: colours automatic, opacity = weight. */
   void SetFromMixture(const etf::GaussianMixture& mixture);
-  /** The ETFs as a mixture (locked flags kept), for multi-round insertion. */
+  /** The ETFs as a mixture (all of them, hidden too; stored weights and locked
+   * flags kept), for multi-round insertion. */
   etf::GaussianMixture ToMixture() const;
 #endif
 

@@ -1,0 +1,575 @@
+// Rendering benchmark: error against the exact CPU reference versus frame
+// time, for the mapper's ANALYTIC, NUMERICAL and POINT_SAMPLED modes and for
+// VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table), over
+// sample distances 0.125 .. 2 voxels, on the Engine (shrunk by 2 to keep
+// llvmpipe and the reference fast) and the tooth; plus frame times for
+// k = 3..6 ETFs (analytic vs numerical), empty-space skipping on vs off, and
+// the frame right after an ETF edit vs an ordinary frame.
+//
+//   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
+//
+// Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
+// rendering_k.csv, rendering_skipping.csv, rendering_edit.csv into the output
+// directory; Benchmarks/plot_rendering.py draws the error-vs-time PNG.
+// Frame time: median over an orbit of views (azimuth steps of 360/views),
+// each a Render() followed by WaitForCompletion(). Errors: RMSE and maximum
+// over all pixels and RGBA channels at two of the views.
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkEllipsoidalGaussianReferenceRenderer.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkGMMHistogramFilter.h"
+#include "vtkImageData.h"
+#include "vtkImageShrink3D.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Options
+{
+  std::string DataDirectory = ".";
+  std::string OutputDirectory = ".";
+  int ImageSize = 256;
+  int Views = 8;
+  bool Quick = false;
+};
+
+struct Errors
+{
+  double Rmse = 0.0;
+  double Maximum = 0.0;
+};
+
+struct Dataset
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> Functions;
+  double Voxel = 1.0;
+};
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Errors Compare(vtkDataArray* gpu, vtkImageData* reference)
+{
+  vtkDataArray* truth = reference->GetPointData()->GetScalars();
+  Errors e;
+  double sum = 0.0;
+  const vtkIdType n = truth->GetNumberOfTuples();
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double d = gpu->GetComponent(p, c) - truth->GetComponent(p, c);
+      sum += d * d;
+      e.Maximum = std::max(e.Maximum, std::fabs(d));
+    }
+  }
+  e.Rmse = std::sqrt(sum / (4.0 * n));
+  return e;
+}
+
+Errors Compare(vtkImageData* a, vtkImageData* b)
+{
+  return Compare(a->GetPointData()->GetScalars(), b);
+}
+
+vtkSmartPointer<vtkImageData> Load(const std::string& file, int shrinkFactor)
+{
+  vtkNew<vtkNrrdReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update(); // whole extent: the gzip data cannot be read in pieces
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  if (shrinkFactor > 1)
+  {
+    vtkNew<vtkImageShrink3D> shrink;
+    shrink->SetInputData(reader->GetOutput());
+    shrink->SetShrinkFactors(shrinkFactor, shrinkFactor, shrinkFactor);
+    shrink->AveragingOn();
+    shrink->Update();
+    image->DeepCopy(shrink->GetOutput());
+  }
+  else
+  {
+    image->DeepCopy(reader->GetOutput());
+  }
+  return image;
+}
+
+// The paper's automatic ETFs: greedy EM on the (value, |gradient|) histogram.
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> AutomaticFunctions(
+  vtkImageData* image, int k)
+{
+  vtkNew<vtkGMMHistogramFilter> filter;
+  filter->SetInputData(image);
+  filter->SetMaximumNumberOfComponents(k);
+  filter->SetComponentCountCriterionToFixed();
+  filter->Update();
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  functions->DeepCopy(filter->GetTransferFunction());
+  return functions;
+}
+
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> ToothFunctions()
+{
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  const double dentin[2] = { 165, 6 }, enamel[2] = { 232, 10 }, boundary[2] = { 125, 35 };
+  const double c1[3] = { 0.9, 0.65, 0.45 }, c2[3] = { 0.75, 0.85, 1.0 }, c3[3] = { 1.0, 0.25, 0.2 };
+  functions->AddFunctionFromRadii(dentin, 12, 8, 0, 0.25, c1);
+  functions->AddFunctionFromRadii(enamel, 10, 14, 10, 0.6, c2);
+  functions->AddFunctionFromRadii(boundary, 30, 15, 25, 0.3, c3);
+  return functions;
+}
+
+// VTK's TF_2D table for sample distance D (world units): VTK applies no
+// opacity correction to a 2D table, so each texel holds the point-sampled
+// opacity 1 - exp(-D tau(x)) and the extinction-weighted colour. Axes as the
+// 9.1 shader reads them: x = value normalised over the data range (texel
+// centres), y = |grad| * avgSpacing / (0.25 * range), clamped to [0, 1].
+vtkSmartPointer<vtkImageData> RasteriseTransfer2D(vtkEllipsoidalGaussianTransferFunction* functions,
+  vtkImageData* image, double sampleDistance, double unitDistance, int size)
+{
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  double spacing[3];
+  image->GetSpacing(spacing);
+  const double averageSpacing = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
+  auto table = vtkSmartPointer<vtkImageData>::New();
+  table->SetDimensions(size, size, 1);
+  table->AllocateScalars(VTK_FLOAT, 4);
+  float* out = static_cast<float*>(table->GetScalarPointer());
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const double x[2] = { range[0] + width * (i + 0.5) / size,
+        0.25 * width * ((j + 0.5) / size) / averageSpacing };
+      // EvaluateExtinction uses a unit distance of 1; rescale to U.
+      const double tau = functions->EvaluateExtinction(x) / unitDistance;
+      double color[3];
+      functions->EvaluateColor(x, color);
+      float* texel = out + 4 * (j * size + i);
+      for (int c = 0; c < 3; ++c)
+      {
+        texel[c] = static_cast<float>(color[c]);
+      }
+      texel[3] = static_cast<float>(-std::expm1(-sampleDistance * tau));
+    }
+  }
+  return table;
+}
+
+class Bench
+{
+public:
+  explicit Bench(const Options& options)
+    : Opt(options)
+  {
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Window->SetSize(options.ImageSize, options.ImageSize);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Reference->SetVolumeProperty(this->Property);
+    this->Reference->SetVolume(this->Volume);
+    this->Reference->SetImageSize(options.ImageSize, options.ImageSize);
+  }
+
+  void Use(const Dataset& d)
+  {
+    this->Current = &d;
+    this->Property->SetScalarOpacityUnitDistance(d.Voxel);
+    this->Reference->SetInputData(d.Image);
+    this->Mapper->SetInputData(d.Image);
+    this->Stock->SetInputData(d.Image);
+    this->Mapper->SetAutoAdjustSampleDistances(0);
+    this->Stock->SetAutoAdjustSampleDistances(0);
+    this->Volume->SetMapper(this->Mapper);
+    this->Renderer->ResetCamera();
+    this->Home->DeepCopy(this->Renderer->GetActiveCamera());
+  }
+
+  void View(int index)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->DeepCopy(this->Home);
+    camera->Azimuth(360.0 * index / this->Opt.Views);
+    camera->Elevation(20.0);
+    camera->OrthogonalizeViewUp();
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  double TimedRender()
+  {
+    const double start = Now();
+    this->Window->Render();
+    this->Window->WaitForCompletion();
+    return Now() - start;
+  }
+
+  vtkSmartPointer<vtkFloatArray> Pixels()
+  {
+    auto pixels = vtkSmartPointer<vtkFloatArray>::New();
+    const int n = this->Opt.ImageSize;
+    this->Window->GetRGBAPixelData(0, 0, n - 1, n - 1, 0, pixels);
+    return pixels;
+  }
+
+  // The reference for one view (the camera must be set up and rendered once).
+  vtkSmartPointer<vtkImageData> ReferenceImage(vtkEllipsoidalGaussianTransferFunction* functions,
+    double maximumStep = 0.25, double tolerance = 1e-6)
+  {
+    this->Reference->SetCamera(this->Renderer->GetActiveCamera());
+    this->Reference->SetTransferFunction(functions);
+    this->Reference->SetMaximumStep(maximumStep);
+    this->Reference->SetTolerance(tolerance);
+    this->Reference->Render();
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->DeepCopy(this->Reference->GetOutput());
+    return copy;
+  }
+
+  const Options& Opt;
+  const Dataset* Current = nullptr;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Stock;
+  vtkNew<vtkEllipsoidalGaussianReferenceRenderer> Reference;
+  vtkNew<vtkCamera> Home;
+};
+
+const char* MethodName(int method)
+{
+  switch (method)
+  {
+    case 0:
+      return "Analytic";
+    case 1:
+      return "Numerical";
+    case 2:
+      return "PointSampled";
+    default:
+      return "TF_2D";
+  }
+}
+
+// Convergence of the reference itself: each setting against the finest.
+void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  bench.View(1);
+  bench.Window->Render();
+  struct Setting
+  {
+    double MaximumStep;
+    double Tolerance;
+  };
+  const Setting settings[] = { { 1.0, 1e-5 }, { 0.5, 1e-6 }, { 0.25, 1e-6 }, { 0.125, 1e-7 },
+    { 0.0625, 1e-8 } };
+  std::vector<vtkSmartPointer<vtkImageData>> images;
+  std::vector<double> times;
+  std::vector<long long> steps;
+  for (const Setting& s : settings)
+  {
+    const double start = Now();
+    images.push_back(bench.ReferenceImage(d.Functions, s.MaximumStep, s.Tolerance));
+    times.push_back(Now() - start);
+    steps.push_back(bench.Reference->GetLastSubSteps());
+  }
+  std::printf("\nReference convergence on %s (%d x %d), against max step %.4g voxel:\n",
+    d.Name.c_str(), bench.Opt.ImageSize, bench.Opt.ImageSize, settings[4].MaximumStep);
+  std::printf("  %-10s %-9s %-12s %-12s %-12s %-9s\n", "max step", "tol", "RMSE", "max", "vs half",
+    "time s");
+  for (std::size_t i = 0; i + 1 < images.size(); ++i)
+  {
+    const Errors e = Compare(images[i], images.back());
+    const Errors h = Compare(images[i], images[i + 1]);
+    std::printf("  %-10.4g %-9.0e %-12.3e %-12.3e %-12.3e %-9.2f (%lld sub-steps)\n",
+      settings[i].MaximumStep, settings[i].Tolerance, e.Rmse, e.Maximum, h.Maximum, times[i],
+      steps[i]);
+    csv << d.Name << "," << settings[i].MaximumStep << "," << settings[i].Tolerance << "," << e.Rmse
+        << "," << e.Maximum << "," << h.Maximum << "," << times[i] << "\n";
+  }
+  std::printf("  %-10.4g %-9.0e %-12s %-12s %-12s %-9.2f (%lld sub-steps)\n", settings[4].MaximumStep,
+    settings[4].Tolerance, "-", "-", "-", times[4], steps[4]);
+}
+
+void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& distances,
+  std::ofstream& csv)
+{
+  bench.Use(d);
+  const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
+  std::vector<vtkSmartPointer<vtkImageData>> references;
+  for (int v : errorViews)
+  {
+    bench.View(v);
+    bench.Window->Render();
+    references.push_back(bench.ReferenceImage(d.Functions));
+  }
+  std::printf("\n%s: error vs the reference and median frame time over %d views (%d x %d)\n",
+    d.Name.c_str(), bench.Opt.Views, bench.Opt.ImageSize, bench.Opt.ImageSize);
+  std::printf("  %-13s %-8s %-10s %-10s %-10s\n", "method", "dist", "frame s", "RMSE", "max");
+  for (int method = 0; method < 4; ++method)
+  {
+    for (double distance : distances)
+    {
+      const double world = distance * d.Voxel;
+      if (method < 3)
+      {
+        bench.Mapper->SetTransferFunction(d.Functions);
+        bench.Mapper->SetIntegrationMode(method);
+        bench.Mapper->SetEmptySpaceSkipping(true);
+        bench.Mapper->SetSampleDistance(world);
+        bench.Volume->SetMapper(bench.Mapper);
+        bench.Volume->SetProperty(bench.Property);
+      }
+      else
+      {
+        vtkNew<vtkVolumeProperty> tf2d;
+        tf2d->DeepCopy(bench.Property);
+        tf2d->SetTransferFunction2D(RasteriseTransfer2D(
+          d.Functions, d.Image, world, d.Voxel, 256));
+        tf2d->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+        bench.Stock->SetSampleDistance(world);
+        bench.Volume->SetMapper(bench.Stock);
+        bench.Volume->SetProperty(tf2d);
+        bench.View(0);
+        bench.Window->Render(); // upload before timing
+      }
+      bench.View(0);
+      bench.Window->Render(); // shader build / upload outside the timing
+      std::vector<double> times;
+      Errors worst;
+      double rmseSum = 0.0;
+      for (int v = 0; v < bench.Opt.Views; ++v)
+      {
+        bench.View(v);
+        times.push_back(bench.TimedRender());
+        for (int k = 0; k < 2; ++k)
+        {
+          if (v == errorViews[k])
+          {
+            const Errors e = Compare(bench.Pixels(), references[k]);
+            rmseSum += e.Rmse;
+            worst.Maximum = std::max(worst.Maximum, e.Maximum);
+          }
+        }
+      }
+      const double rmse = rmseSum / 2.0;
+      const double frame = Median(times);
+      std::printf("  %-13s %-8.3g %-10.4f %-10.5f %-10.5f\n", MethodName(method), distance, frame,
+        rmse, worst.Maximum);
+      csv << d.Name << "," << MethodName(method) << "," << distance << "," << frame << "," << rmse
+          << "," << worst.Maximum << "\n";
+      csv.flush();
+    }
+  }
+  bench.Volume->SetProperty(bench.Property);
+  bench.Volume->SetMapper(bench.Mapper);
+}
+
+double MedianOrbit(Bench& bench)
+{
+  bench.View(0);
+  bench.Window->Render();
+  std::vector<double> times;
+  for (int v = 0; v < bench.Opt.Views; ++v)
+  {
+    bench.View(v);
+    times.push_back(bench.TimedRender());
+  }
+  return Median(times);
+}
+
+void FunctionCount(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
+  bench.Mapper->SetEmptySpaceSkipping(true);
+  std::printf("\n%s: median frame time vs number of ETFs (sample distance 0.5 voxel)\n", d.Name.c_str());
+  std::printf("  %-4s %-12s %-12s\n", "k", "analytic s", "numerical s");
+  for (int k = 3; k <= 6; ++k)
+  {
+    auto functions = AutomaticFunctions(d.Image, k);
+    bench.Mapper->SetTransferFunction(functions);
+    double t[2];
+    for (int mode = 0; mode < 2; ++mode)
+    {
+      bench.Mapper->SetIntegrationMode(mode);
+      t[mode] = MedianOrbit(bench);
+    }
+    std::printf("  %-4d %-12.4f %-12.4f (%d ETFs rendered)\n", k, t[0], t[1],
+      bench.Mapper->GetNumberOfRenderedFunctions());
+    csv << d.Name << "," << k << "," << t[0] << "," << t[1] << "\n";
+  }
+}
+
+void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  bench.Mapper->SetTransferFunction(d.Functions);
+  bench.Mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ANALYTIC);
+  bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
+  double t[2];
+  for (int on = 0; on < 2; ++on)
+  {
+    bench.Mapper->SetEmptySpaceSkipping(on != 0);
+    t[on] = MedianOrbit(bench);
+  }
+  std::printf("\n%s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of blocks active)\n",
+    d.Name.c_str(), t[0], t[1], t[1] > 0 ? t[0] / t[1] : 0.0, bench.Mapper->GetNumberOfActiveBlocks());
+  csv << d.Name << "," << t[0] << "," << t[1] << "\n";
+}
+
+void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  functions->DeepCopy(d.Functions);
+  bench.Mapper->SetTransferFunction(functions);
+  bench.Mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ANALYTIC);
+  bench.Mapper->SetEmptySpaceSkipping(true);
+  bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
+  bench.View(1);
+  bench.Window->Render();
+  std::vector<double> ordinary, edited;
+  const int repetitions = bench.Opt.Quick ? 4 : 8;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    ordinary.push_back(bench.TimedRender());
+    // An edit (move an ETF a little, alternately back and forth).
+    const double step = (r % 2 ? -1.0 : 1.0) * 2.0;
+    functions->Translate(0, step, 0.0);
+    edited.push_back(bench.TimedRender());
+  }
+  const double a = Median(ordinary), b = Median(edited);
+  std::printf("\n%s: ordinary frame %.4f s, frame right after an ETF edit %.4f s (ratio %.2f)\n",
+    d.Name.c_str(), a, b, a > 0 ? b / a : 0.0);
+  csv << d.Name << "," << a << "," << b << "\n";
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "-D" && i + 1 < argc)
+    {
+      options.DataDirectory = argv[++i];
+    }
+    else if (arg == "-o" && i + 1 < argc)
+    {
+      options.OutputDirectory = argv[++i];
+    }
+    else if (arg == "-s" && i + 1 < argc)
+    {
+      options.ImageSize = std::max(16, std::atoi(argv[++i]));
+    }
+    else if (arg == "-v" && i + 1 < argc)
+    {
+      options.Views = std::max(2, std::atoi(argv[++i]));
+    }
+    else if (arg == "--quick")
+    {
+      options.Quick = true;
+    }
+  }
+  std::vector<Dataset> datasets;
+  {
+    Dataset engine{ "engine", Load(options.DataDirectory + "/engine_ct.nhdr", 2), nullptr, 2.0 };
+    engine.Functions = AutomaticFunctions(engine.Image, 3);
+    datasets.push_back(engine);
+    Dataset tooth{ "tooth", Load(options.DataDirectory + "/tooth_ct.nhdr", options.Quick ? 2 : 1),
+      ToothFunctions(), options.Quick ? 2.0 : 1.0 };
+    datasets.push_back(tooth);
+  }
+  for (const Dataset& d : datasets)
+  {
+    int dims[3];
+    d.Image->GetDimensions(dims);
+    std::printf("%s: %d x %d x %d, voxel %g, %d ETFs\n", d.Name.c_str(), dims[0], dims[1], dims[2],
+      d.Voxel, d.Functions->GetNumberOfFunctions());
+    for (int j = 0; j < d.Functions->GetNumberOfFunctions(); ++j)
+    {
+      double c[2], r[2];
+      d.Functions->GetCenter(j, c);
+      d.Functions->GetRadii(j, r);
+      std::printf("  ETF %d: centre (%.2f, %.2f) radii (%.2f, %.2f) angle %.1f opacity %.3f\n", j, c[0],
+        c[1], r[0], r[1], d.Functions->GetAngle(j), d.Functions->GetPeakOpacity(j));
+    }
+  }
+
+  Bench bench(options);
+  const std::string out = options.OutputDirectory + "/";
+  std::ofstream convergence(out + "rendering_convergence.csv");
+  convergence << "dataset,max_step_voxels,tolerance,rmse_vs_finest,max_vs_finest,max_vs_half_step,time_s\n";
+  ReferenceConvergence(bench, datasets[1], convergence);
+
+  std::ofstream errors(out + "rendering_error_time.csv");
+  errors << "dataset,method,sample_distance_voxels,median_frame_s,rmse,max_error\n";
+  const std::vector<double> distances = options.Quick ? std::vector<double>{ 0.25, 0.5, 1.0, 2.0 }
+                                                      : std::vector<double>{ 0.125, 0.25, 0.5, 1.0, 2.0 };
+  for (const Dataset& d : datasets)
+  {
+    ErrorVersusTime(bench, d, distances, errors);
+  }
+
+  std::ofstream counts(out + "rendering_k.csv");
+  counts << "dataset,k,analytic_frame_s,numerical_frame_s\n";
+  FunctionCount(bench, datasets[0], counts);
+
+  std::ofstream skipping(out + "rendering_skipping.csv");
+  skipping << "dataset,skipping_off_s,skipping_on_s\n";
+  for (const Dataset& d : datasets)
+  {
+    Skipping(bench, d, skipping);
+  }
+
+  std::ofstream edits(out + "rendering_edit.csv");
+  edits << "dataset,ordinary_frame_s,frame_after_edit_s\n";
+  for (const Dataset& d : datasets)
+  {
+    EditCost(bench, d, edits);
+  }
+  return 0;
+}

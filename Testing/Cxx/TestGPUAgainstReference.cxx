@@ -1,0 +1,230 @@
+// The GPU mapper, per integration mode, against the exact CPU reference.
+//
+// Scene: the tooth CT (Data/tooth_ct.nhdr) shrunk by 2 (52 x 47 x 81, kept
+// small for llvmpipe), three fixed ETFs in (value, gradient magnitude) space
+// (dentin, enamel, the pulp/dentin boundary), a perspective camera at an
+// oblique view, 160 x 160 pixels, sample distance 0.5 voxel. The window's
+// RGBA (premultiplied over black) is compared with the reference's RGBA:
+// RMSE and the maximum over all pixels and channels are asserted per mode
+// with the bounds in Bounds[] (measured, then a stated margin, see
+// Documentation/reference-renderer.md).
+//
+// A geometry check comes first: VTK's own vtkGPUVolumeRayCastMapper with a
+// 1D transfer function equal to a value-only ETF (single colour) is, at a
+// small sample distance, the point-sampled form of the same integral, so it
+// must match the reference too; this checks the camera rays, the box and the
+// interpolation independently of our mapper.
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkEllipsoidalGaussianReferenceRenderer.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkImageShrink3D.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace
+{
+constexpr int ImageSize = 160;
+constexpr double SampleDistance = 0.5; // voxels (spacing 2 after the shrink)
+
+struct ErrorStatistics
+{
+  double Rmse = 0.0;
+  double Maximum = 0.0;
+};
+
+ErrorStatistics CompareWithReference(vtkFloatArray* gpu, vtkImageData* reference)
+{
+  vtkDataArray* truth = reference->GetPointData()->GetScalars();
+  ErrorStatistics e;
+  double sum = 0.0;
+  const vtkIdType n = truth->GetNumberOfTuples();
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double d = gpu->GetComponent(p, c) - truth->GetComponent(p, c);
+      sum += d * d;
+      e.Maximum = std::max(e.Maximum, std::fabs(d));
+    }
+  }
+  e.Rmse = std::sqrt(sum / (4.0 * n));
+  return e;
+}
+
+vtkSmartPointer<vtkFloatArray> ReadWindow(vtkRenderWindow* window)
+{
+  auto pixels = vtkSmartPointer<vtkFloatArray>::New();
+  window->GetRGBAPixelData(0, 0, ImageSize - 1, ImageSize - 1, 0, pixels);
+  return pixels;
+}
+
+double Mean(vtkImageData* image, int component)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double s = 0.0;
+  for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
+  {
+    s += a->GetComponent(p, component);
+  }
+  return s / a->GetNumberOfTuples();
+}
+
+void AddToothFunctions(vtkEllipsoidalGaussianTransferFunction* functions)
+{
+  const double dentin[2] = { 165, 6 }, enamel[2] = { 232, 10 }, boundary[2] = { 125, 35 };
+  const double c1[3] = { 0.9, 0.65, 0.45 }, c2[3] = { 0.75, 0.85, 1.0 }, c3[3] = { 1.0, 0.25, 0.2 };
+  functions->AddFunctionFromRadii(dentin, 12, 8, 0, 0.25, c1);
+  functions->AddFunctionFromRadii(enamel, 10, 14, 10, 0.6, c2);
+  functions->AddFunctionFromRadii(boundary, 30, 15, 25, 0.3, c3);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string dataDirectory = ".";
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "-D"))
+    {
+      dataDirectory = argv[i + 1];
+    }
+  }
+  vtkNew<vtkNrrdReader> reader;
+  reader->SetFileName((dataDirectory + "/tooth_ct.nhdr").c_str());
+  // The gzip-encoded file is read whole: the shrink would ask for a sub-extent.
+  reader->Update();
+  vtkNew<vtkImageShrink3D> shrink;
+  shrink->SetInputData(reader->GetOutput());
+  shrink->SetShrinkFactors(2, 2, 2);
+  shrink->AveragingOn();
+  shrink->Update();
+  vtkImageData* image = shrink->GetOutput();
+  double spacing[3];
+  image->GetSpacing(spacing);
+  int dims[3];
+  image->GetDimensions(dims);
+  std::printf("volume %d x %d x %d spacing %g\n", dims[0], dims[1], dims[2], spacing[0]);
+
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> functions;
+  AddToothFunctions(functions);
+
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(spacing[0]);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(property);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(ImageSize, ImageSize);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  renderer->AddVolume(volume);
+
+  vtkNew<vtkEllipsoidalGaussianReferenceRenderer> reference;
+  reference->SetInputData(image);
+  reference->SetVolumeProperty(property);
+  reference->SetVolume(volume);
+  reference->SetImageSize(ImageSize, ImageSize);
+
+  int failures = 0;
+
+  // 1. Geometry: VTK's stock mapper with a value-only, single-colour ETF.
+  {
+    vtkNew<vtkEllipsoidalGaussianTransferFunction> valueOnly;
+    const double center[2] = { 165, 0 }, color[3] = { 1.0, 0.8, 0.6 };
+    valueOnly->AddFunctionFromRadii(center, 15, 1e6, 0, 0.3, color);
+    vtkNew<vtkGPUVolumeRayCastMapper> stock;
+    stock->SetInputData(image);
+    stock->SetAutoAdjustSampleDistances(0);
+    stock->SetSampleDistance(0.125 * spacing[0]);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    vtkNew<vtkColorTransferFunction> colors;
+    // VTK corrects a(v) to 1 - (1 - a)^(D / U): a = 1 - exp(-U tau g(v)) gives
+    // exactly 1 - exp(-D tau g(v)), the point-sampled ETF.
+    const double tau = -std::log(1.0 - 0.3) / spacing[0];
+    for (int v = 0; v <= 255; ++v)
+    {
+      const double g = std::exp(-0.5 * (v - 165.0) * (v - 165.0) / (15.0 * 15.0));
+      opacity->AddPoint(v, 1.0 - std::exp(-spacing[0] * tau * g));
+    }
+    colors->AddRGBPoint(0, color[0], color[1], color[2]);
+    colors->AddRGBPoint(255, color[0], color[1], color[2]);
+    vtkNew<vtkVolumeProperty> stockProperty;
+    stockProperty->DeepCopy(property);
+    stockProperty->SetScalarOpacity(opacity);
+    stockProperty->SetColor(colors);
+    volume->SetMapper(stock);
+    volume->SetProperty(stockProperty);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Azimuth(35);
+    renderer->GetActiveCamera()->Elevation(25);
+    renderer->GetActiveCamera()->OrthogonalizeViewUp();
+    renderer->ResetCameraClippingRange();
+    window->Render();
+    reference->SetCamera(renderer->GetActiveCamera());
+    reference->SetTransferFunction(valueOnly);
+    reference->Render();
+    const ErrorStatistics e = CompareWithReference(ReadWindow(window), reference->GetOutput());
+    // Bounds: measured RMSE ~ see the doc, 1D TF table (1024 entries) and
+    // 8-bit framebuffer included.
+    const bool ok = e.Rmse <= 0.01 && e.Maximum <= 0.08;
+    std::printf("stock VTK 1D TF (geometry check): RMSE %.5f max %.5f (mean alpha %.4f) %s\n", e.Rmse,
+      e.Maximum, Mean(reference->GetOutput(), 3), ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+    volume->SetProperty(property);
+  }
+
+  // 2. Our mapper per integration mode.
+  reference->SetTransferFunction(functions);
+  reference->Render();
+  std::printf("reference mean alpha %.4f, sub-steps %lld\n", Mean(reference->GetOutput(), 3),
+    reference->GetLastSubSteps());
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetTransferFunction(functions);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(SampleDistance * spacing[0]);
+  volume->SetMapper(mapper);
+  struct Bound
+  {
+    int Mode;
+    const char* Name;
+    double Rmse;
+    double Maximum;
+  };
+  // Measured values, with margins, are in Documentation/reference-renderer.md.
+  const Bound bounds[] = {
+    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.01, 0.1 },
+    { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.01, 0.1 },
+    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.03, 0.3 },
+  };
+  for (const Bound& b : bounds)
+  {
+    mapper->SetIntegrationMode(b.Mode);
+    window->Render();
+    const ErrorStatistics e = CompareWithReference(ReadWindow(window), reference->GetOutput());
+    const bool ok = e.Rmse <= b.Rmse && e.Maximum <= b.Maximum;
+    std::printf("%-14s RMSE %.5f (bound %.3f)  max %.5f (bound %.3f) %s\n", b.Name, e.Rmse, b.Rmse,
+      e.Maximum, b.Maximum, ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
