@@ -1,5 +1,6 @@
 # The maths stands alone: no VTK here, only the standard library and Eigen.
 add_library(etfcore STATIC
+  BoxBound.cxx
   EllipseAlgebra.cxx
   ExpectationMaximization.cxx
   GaussianMixture.cxx
