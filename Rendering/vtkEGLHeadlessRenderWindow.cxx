@@ -1,5 +1,6 @@
 #include "vtkEGLHeadlessRenderWindow.h"
 
+#include "vtkGenericRenderWindowInteractor.h"
 #include "vtkObjectFactory.h"
 #include "vtk_glew.h"
 
@@ -480,6 +481,26 @@ void vtkEGLHeadlessRenderWindow::Finalize()
     this->ReleaseGraphicsResources(this);
     this->DestroyEGLContext();
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkEGLHeadlessRenderWindow::ReadPixels(
+  const vtkRecti& rect, int front, int glFormat, int glType, void* data, int right)
+{
+  if (!this->Context || !this->Initialized)
+  {
+    vtkErrorMacro(<< "Nothing to read: call Render() first.");
+    return VTK_ERROR;
+  }
+  return this->Superclass::ReadPixels(rect, front, glFormat, glType, data, right);
+}
+
+//------------------------------------------------------------------------------
+vtkRenderWindowInteractor* vtkEGLHeadlessRenderWindow::MakeRenderWindowInteractor()
+{
+  this->Interactor = vtkGenericRenderWindowInteractor::New();
+  this->Interactor->SetRenderWindow(this);
+  return this->Interactor;
 }
 
 //------------------------------------------------------------------------------

@@ -21,8 +21,9 @@
  * nothing. IsEGLUsable() probes the same path without reporting errors.
  *
  * Not supported: interactors that need a window system (the default
- * vtkRenderWindowInteractor on Linux is the X one); drive the camera in code
- * or use vtkGenericRenderWindowInteractor. Stereo and cursors are no-ops.
+ * vtkRenderWindowInteractor on Linux is the X one, which crashes without an
+ * X server); drive the camera in code or use vtkGenericRenderWindowInteractor
+ * (what MakeRenderWindowInteractor returns). Stereo and cursors are no-ops.
  */
 
 #ifndef vtkEGLHeadlessRenderWindow_h
@@ -89,11 +90,29 @@ public:
 
   ///@{
   /**
-   * The EGL display and context (EGLDisplay, EGLContext), null before creation.
+   * The EGL display, context and surface (EGLDisplay, EGLContext, EGLSurface;
+   * the surface is null when the context is current surfaceless), null
+   * before creation. GetGenericContext() is the context too; the generic
+   * display id stays null, since X code would take it for an X Display.
    */
-  void* GetGenericDisplayId() override { return this->Display; }
+  void* GetEGLDisplay() { return this->Display; }
+  void* GetEGLContext() { return this->Context; }
+  void* GetEGLSurface() { return this->Surface; }
   void* GetGenericContext() override { return this->Context; }
   ///@}
+
+  /**
+   * A vtkGenericRenderWindowInteractor: the default (X) interactor crashes
+   * without an X server. It has no event loop; feed it events in code and
+   * give it a style that needs no timers (e.g. trackball camera).
+   */
+  vtkRenderWindowInteractor* MakeRenderWindowInteractor() override;
+
+  /**
+   * Reads VTK's framebuffers; an error, not a crash, before the first Render().
+   */
+  int ReadPixels(
+    const vtkRecti& rect, int front, int glFormat, int glType, void* data, int right = 0) override;
 
 protected:
   vtkEGLHeadlessRenderWindow();
