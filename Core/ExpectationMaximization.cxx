@@ -306,7 +306,7 @@ bool Converged(double previous, double current, double tolerance)
 void SortSpatially(const WeightedSamples& samples, std::vector<std::size_t>& order)
 {
   const int d = std::min(samples.Dimension, 3);
-  const int bits = d == 1 ? 32 : (d == 2 ? 16 : 10);
+  const int bits = d == 1 ? 16 : (d == 2 ? 8 : 6); // cells much finer than a block
   std::vector<double> low(d, std::numeric_limits<double>::infinity());
   std::vector<double> high(d, -std::numeric_limits<double>::infinity());
   for (std::size_t i : order)

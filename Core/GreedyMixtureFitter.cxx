@@ -50,7 +50,8 @@ struct MixtureState
   Eigen::ArrayXd LogLocked;
   Eigen::ArrayXd LogUnlocked;
   Eigen::ArrayXd LogDensity;
-  /// w_i times the unlocked components' share of p(x_i).
+  /// The unlocked components' share of p(x_i), and w_i times it.
+  Eigen::ArrayXd UnlockedShare;
   Eigen::ArrayXd UnlockedMass;
   std::vector<int> Owner;
   double LockedWeight = 0.0;
@@ -61,7 +62,9 @@ struct MixtureState
 
 /// log(exp(a) + exp(b)) for arrays where either may be -inf (not both); the
 /// smaller term is clamped to exp(-40) of the larger, below rounding.
-Eigen::ArrayXd LogAddExp(const Eigen::ArrayXd& a, const Eigen::ArrayXd& b)
+using ArrayRef = Eigen::Ref<const Eigen::ArrayXd>;
+
+Eigen::ArrayXd LogAddExp(const ArrayRef& a, const ArrayRef& b)
 {
   const Eigen::ArrayXd larger = a.max(b);
   return larger + (1.0 + (a.min(b) - larger).max(-40.0).exp()).log(); // vectorised log
@@ -131,7 +134,8 @@ bool ComputeState(const ColumnSamples& samples, const GaussianMixture& mixture, 
     }
   }
   state.LogDensity = LogAddExp(state.LogLocked, state.LogUnlocked);
-  state.UnlockedMass = samples.Weights * (state.LogUnlocked - state.LogDensity).max(-40.0).exp();
+  state.UnlockedShare = (state.LogUnlocked - state.LogDensity).max(-40.0).exp();
+  state.UnlockedMass = samples.Weights * state.UnlockedShare;
   state.MeanLogLikelihood = (samples.Weights * state.LogDensity).sum() / samples.TotalWeight;
   return std::isfinite(state.MeanLogLikelihood);
 }
@@ -140,9 +144,8 @@ bool ComputeState(const ColumnSamples& samples, const GaussianMixture& mixture, 
 struct Subset
 {
   ColumnSamples Points;
-  Eigen::ArrayXd LogLocked;
-  Eigen::ArrayXd LogUnlocked;
-  Eigen::ArrayXd LogDensity;
+  Eigen::ArrayXd LogDensity;    // log p_old
+  Eigen::ArrayXd UnlockedShare; // p_unlocked / p_old
   /// Unlocked responsibility mass of the points left out of the subset.
   double OutsideUnlockedMass = 0.0;
 };
@@ -207,17 +210,15 @@ Subset SampleSupport(const ColumnSamples& samples, const MixtureState& state, in
   subset.Points.Dimension = d;
   subset.Points.Coordinates.resize(m, d);
   subset.Points.Weights.resize(m);
-  subset.LogLocked.resize(m);
-  subset.LogUnlocked.resize(m);
   subset.LogDensity.resize(m);
+  subset.UnlockedShare.resize(m);
   for (Eigen::Index r = 0; r < m; ++r)
   {
     const Eigen::Index i = chosen[r].first;
     subset.Points.Coordinates.row(r) = samples.Coordinates.row(i);
     subset.Points.Weights(r) = chosen[r].second;
-    subset.LogLocked(r) = state.LogLocked(i);
-    subset.LogUnlocked(r) = state.LogUnlocked(i);
     subset.LogDensity(r) = state.LogDensity(i);
+    subset.UnlockedShare(r) = state.UnlockedShare(i);
   }
   subset.Points.TotalWeight = subset.Points.Weights.sum();
   subset.OutsideUnlockedMass = std::max(0.0, totalUnlocked - supportUnlocked);
@@ -276,27 +277,17 @@ struct Candidate
   double ApproximateGain = MinusInfinity;
 };
 
-/// log p_new over a set of points for a candidate of weight a, from the fixed
-/// locked/unlocked terms: log(p_L + c p_U + a phi), c = (1 - L - a) / (1 - L).
-Eigen::ArrayXd NewLogDensity(const Eigen::ArrayXd& logLocked, const Eigen::ArrayXd& logUnlocked,
-  const Eigen::ArrayXd& logPhi, double a, const MixtureState& state, Eigen::ArrayXd* logUnlockedPart)
+/// p_new / p_old for a candidate of weight a, with p_new = p_L + c p_U + a phi,
+/// c = (1 - L - a) / (1 - L): (1 - f) + c f + a phi / p_old, f = p_U / p_old.
+/// One exp per point; the ratio is clamped to e^+-300 (no overflow, no
+/// denormals).
+Eigen::ArrayXd DensityRatio(const ArrayRef& logOld, const ArrayRef& unlockedShare, const ArrayRef& logPhi,
+  double a, const MixtureState& state, Eigen::ArrayXd& phiRatio)
 {
   const double share = 1.0 - state.LockedWeight;
-  Eigen::ArrayXd logNew = std::log(a) + logPhi;
-  if (state.AnyUnlocked)
-  {
-    const Eigen::ArrayXd scaled = std::log((share - a) / share) + logUnlocked;
-    if (logUnlockedPart)
-    {
-      *logUnlockedPart = scaled;
-    }
-    logNew = LogAddExp(logNew, scaled);
-  }
-  if (state.AnyLocked)
-  {
-    logNew = LogAddExp(logNew, logLocked);
-  }
-  return logNew;
+  const double c = state.AnyUnlocked ? (share - a) / share : 0.0;
+  phiRatio = a * (logPhi - logOld).max(-300.0).min(300.0).exp();
+  return (1.0 - unlockedShare) + c * unlockedShare + phiRatio;
 }
 
 Eigen::ArrayXd ComponentLogDensities(const ColumnSamples& points, const GaussianComponent& component,
@@ -322,7 +313,9 @@ void PartialEM(const Subset& subset, const MixtureState& state, double totalWeig
 {
   const double share = 1.0 - state.LockedWeight;
   const double largestWeight = share * (1.0 - 1e-6);
+  const Eigen::ArrayXd& weights = subset.Points.Weights;
   GaussianComponent& phi = candidate.Component;
+  Eigen::ArrayXd phiRatio;
   for (int iteration = 0; iteration <= settings.PartialEMIterations; ++iteration)
   {
     bool usable = false;
@@ -332,21 +325,17 @@ void PartialEM(const Subset& subset, const MixtureState& state, double totalWeig
       candidate.ApproximateGain = MinusInfinity;
       return;
     }
-    Eigen::ArrayXd logUnlockedPart;
-    const Eigen::ArrayXd logNew =
-      NewLogDensity(subset.LogLocked, subset.LogUnlocked, logPhi, phi.Weight, state, &logUnlockedPart);
+    const Eigen::ArrayXd ratio =
+      DensityRatio(subset.LogDensity, subset.UnlockedShare, logPhi, phi.Weight, state, phiRatio);
+    const double c = state.AnyUnlocked ? (share - phi.Weight) / share : 0.0;
     if (iteration == settings.PartialEMIterations)
     {
       // Points outside the support lose the factor c on their unlocked part.
-      const double outside = state.AnyUnlocked
-        ? subset.OutsideUnlockedMass * std::log((share - phi.Weight) / share)
-        : 0.0;
-      candidate.ApproximateGain =
-        (subset.Points.Weights * (logNew - subset.LogDensity)).sum() + outside;
+      const double outside = state.AnyUnlocked ? subset.OutsideUnlockedMass * std::log(c) : 0.0;
+      candidate.ApproximateGain = (weights * ratio.log()).sum() + outside;
       return;
     }
-    const Eigen::ArrayXd responsibility =
-      subset.Points.Weights * (std::log(phi.Weight) + logPhi - logNew).max(-40.0).exp();
+    const Eigen::ArrayXd responsibility = weights * phiRatio / ratio;
     Eigen::VectorXd mean;
     Eigen::MatrixXd covariance;
     double mass = 0.0;
@@ -361,25 +350,36 @@ void PartialEM(const Subset& subset, const MixtureState& state, double totalWeig
     if (state.AnyUnlocked)
     {
       const double unlockedMass =
-        (subset.Points.Weights * (logUnlockedPart - logNew).max(-40.0).exp()).sum() +
-        subset.OutsideUnlockedMass;
+        (weights * c * subset.UnlockedShare / ratio).sum() + subset.OutsideUnlockedMass;
       phi.Weight = std::min(largestWeight, share * mass / (mass + unlockedMass));
     }
   }
 }
 
-/// Exact gain in total weighted log-likelihood from adding the candidate.
+/// Exact gain in total weighted log-likelihood from adding the candidate,
+/// block by block (no large temporaries).
 double ExactGain(const ColumnSamples& samples, const MixtureState& state, const GaussianComponent& phi)
 {
-  bool usable = false;
-  const Eigen::ArrayXd logPhi = ComponentLogDensities(samples, phi, usable);
-  if (!usable)
+  GaussianMixture single(samples.Dimension);
+  GaussianComponent unit = phi;
+  unit.Weight = 1.0;
+  single.Add(unit);
+  std::vector<PreparedComponent> prepared;
+  if (!detail::PrepareComponents(single, prepared))
   {
     return MinusInfinity;
   }
-  const Eigen::ArrayXd logNew =
-    NewLogDensity(state.LogLocked, state.LogUnlocked, logPhi, phi.Weight, state, nullptr);
-  const double gain = (samples.Weights * (logNew - state.LogDensity)).sum();
+  Eigen::ArrayXXd logPhi(detail::BlockSize, 1);
+  double gain = 0.0;
+  for (Eigen::Index start = 0; start < samples.Size(); start += detail::BlockSize)
+  {
+    const Eigen::Index n = std::min(detail::BlockSize, samples.Size() - start);
+    detail::BlockLogDensities(samples, start, n, prepared, logPhi);
+    Eigen::ArrayXd phiRatio;
+    const Eigen::ArrayXd ratio = DensityRatio(state.LogDensity.segment(start, n),
+      state.UnlockedShare.segment(start, n), logPhi.col(0).head(n), phi.Weight, state, phiRatio);
+    gain += (samples.Weights.segment(start, n) * ratio.log()).sum();
+  }
   return std::isfinite(gain) ? gain : MinusInfinity;
 }
 
@@ -443,7 +443,7 @@ std::uint64_t InsertionSeed(std::uint64_t seed, std::size_t components)
 
 /// One greedy insertion on prepared columns; false leaves mixture untouched.
 bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& mixture,
-  const GreedySettings& settings, double& meanLogLikelihood)
+  const GreedySettings& settings, double& meanLogLikelihood, int& emIterations)
 {
   MixtureState state;
   if (mixture.Empty() || !ComputeState(samples, mixture, state) ||
@@ -476,7 +476,10 @@ bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& mixture,
       best = c;
     }
   }
-  if (!(bestGain > 0.0))
+  // A best gain <= 0 still goes on to full EM: on exactly Gaussian clusters
+  // partial EM gains almost nothing, yet the refit may still raise the
+  // likelihood; only the refit's result decides.
+  if (bestGain == MinusInfinity)
   {
     return false;
   }
@@ -498,6 +501,7 @@ bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& mixture,
   }
   mixture = grown;
   meanLogLikelihood = em.MeanLogLikelihood;
+  emIterations += em.Iterations;
   return true;
 }
 
@@ -550,7 +554,8 @@ GaussianMixture FitGreedyMixture(const WeightedSamples& samples, const GreedySet
   {
     GaussianMixture grown = mixture;
     double next = current;
-    if (!InsertIntoColumns(columns, grown, settings, next))
+    int iterations = 0;
+    if (!InsertIntoColumns(columns, grown, settings, next, iterations))
     {
       out.StopReason = "no candidate raises the likelihood";
       break;
@@ -571,6 +576,7 @@ GaussianMixture FitGreedyMixture(const WeightedSamples& samples, const GreedySet
     mixture = grown;
     current = next;
     out.Insertions++;
+    out.EMIterations += iterations;
     out.MeanLogLikelihood = current;
     if (settings.Progress)
     {
@@ -598,7 +604,7 @@ bool InsertComponent(const WeightedSamples& samples, GaussianMixture& mixture,
     return false;
   }
   double next = 0.0;
-  if (!InsertIntoColumns(columns, mixture, settings, next))
+  if (!InsertIntoColumns(columns, mixture, settings, next, out.EMIterations))
   {
     out.StopReason = "no candidate raises the likelihood";
     return false;

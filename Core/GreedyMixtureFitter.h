@@ -42,6 +42,8 @@ struct GreedySettings
 struct GreedyReport
 {
   int Insertions = 0;
+  /// EM iterations run in all (full EM after each accepted insertion).
+  int EMIterations = 0;
   double MeanLogLikelihood = 0.0;
   /// Why insertion stopped, human readable.
   const char* StopReason = "";

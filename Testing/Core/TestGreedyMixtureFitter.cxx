@@ -181,6 +181,10 @@ void TestComponentCount()
                   << (binned ? " histogram" : " points") << ": found " << fit.Size() << " ("
                   << report.StopReason << ")\n";
         ETF_CHECK(ok);
+        // The criterion itself stopped the insertion, not a failed insertion.
+        ETF_CHECK(std::strcmp(report.StopReason,
+                    criterion == etf::ComponentCountCriterion::BIC ? "BIC stopped falling"
+                                                                   : "likelihood gain below MinimumGain") == 0);
         ETF_CHECK(report.Insertions == static_cast<int>(fit.Size()) - 1);
         ETF_CHECK(IsValidMixture(fit));
         if (ok)
@@ -191,6 +195,18 @@ void TestComponentCount()
       }
     }
   }
+}
+
+void TestGainThreshold()
+{
+  // A gain threshold above any possible gain keeps the single component.
+  const etf::GaussianMixture truth = Clusters(3);
+  etf::GreedySettings settings = DefaultSettings(0.01);
+  settings.MinimumGain = 1e3;
+  etf::GreedyReport report;
+  const etf::GaussianMixture fit = etf::FitGreedyMixture(Draw(truth, 3000, 4), settings, &report);
+  ETF_CHECK(fit.Size() == 1 && report.Insertions == 0);
+  ETF_CHECK(std::strcmp(report.StopReason, "likelihood gain below MinimumGain") == 0);
 }
 
 void TestFixedCount()
@@ -366,6 +382,7 @@ void PrintTimings()
 int main()
 {
   TestComponentCount();
+  TestGainThreshold();
   TestFixedCount();
   TestInsertionAroundLockedComponent();
   TestDeterminism();
