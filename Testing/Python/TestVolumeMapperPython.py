@@ -1,0 +1,86 @@
+"""vtkEllipsoidalGaussianVolumeMapper from Python: the import works, the mode
+setters and counters are wrapped, and a tiny render (a 16^3 uniform volume
+and one white ETF, 64x64 window) gives the closed-form opacity
+1 - exp(-tau L exp(-z^2/2)) at the centre pixel. Run under xvfb-run."""
+import math
+import sys
+
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (factory overrides)
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonCore import vtkFloatArray, VTK_FLOAT
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume, vtkVolumeProperty
+
+from vtketf import vtkEllipsoidalGaussianTransferFunction, vtkEllipsoidalGaussianVolumeMapper
+
+
+def main():
+    failures = []
+
+    def check(ok, what):
+        print(("ok  : " if ok else "FAIL: ") + what)
+        if not ok:
+            failures.append(what)
+
+    image = vtkImageData()
+    image.SetDimensions(16, 16, 16)
+    image.AllocateScalars(VTK_FLOAT, 1)
+    image.GetPointData().GetScalars().Fill(50.0)
+
+    functions = vtkEllipsoidalGaussianTransferFunction()
+    functions.AddFunction((48.0, 0.0), (4.0, 0.0, 4.0), 0.1, (1.0, 1.0, 1.0))  # z = 1
+
+    mapper = vtkEllipsoidalGaussianVolumeMapper()
+    mapper.SetInputData(image)
+    mapper.SetTransferFunction(functions)
+    mapper.SetAutoAdjustSampleDistances(0)
+    mapper.SetSampleDistance(0.5)
+    mapper.SetIntegrationModeToAnalytic()
+    check(mapper.GetIntegrationMode() == vtkEllipsoidalGaussianVolumeMapper.ANALYTIC,
+          "integration mode setter wrapped")
+    check(mapper.GetMaximumNumberOfFunctions() == 16, "maximum number of ETFs is 16")
+
+    prop = vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    prop.SetScalarOpacityUnitDistance(1.0)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+
+    window = vtkRenderWindow()
+    window.SetSize(64, 64)
+    window.SetMultiSamples(0)
+    renderer = vtkRenderer()
+    window.AddRenderer(renderer)
+    renderer.AddVolume(volume)
+    camera = renderer.GetActiveCamera()
+    camera.ParallelProjectionOn()
+    camera.SetFocalPoint(7.5, 7.5, 7.5)
+    camera.SetPosition(7.5, 7.5, 60.0)
+    camera.SetParallelScale(10.0)
+    renderer.ResetCameraClippingRange()
+    window.Render()
+
+    pixels = vtkFloatArray()
+    window.GetRGBAPixelData(0, 0, 63, 63, 0, pixels)
+    alpha = pixels.GetValue(4 * (32 * 64 + 32) + 3)
+    tau = -math.log(1.0 - 0.1)
+    # Integrated length between L - 2D and L - D (segments join samples), L = 15.
+    low = 1.0 - math.exp(-tau * math.exp(-0.5) * 14.0)
+    high = 1.0 - math.exp(-tau * math.exp(-0.5) * 14.5)
+    check(low - 0.005 < alpha < high + 0.005,
+          "centre alpha %.4f in [%.4f, %.4f]" % (alpha, low, high))
+    check(mapper.GetNumberOfVolumeUploads() == 1, "one volume upload")
+
+    builds = mapper.GetNumberOfShaderBuilds()
+    functions.SetPeakOpacity(0, 0.2)
+    window.Render()
+    window.GetRGBAPixelData(0, 0, 63, 63, 0, pixels)
+    check(pixels.GetValue(4 * (32 * 64 + 32) + 3) > alpha + 0.05, "an opacity edit brightens the image")
+    check(mapper.GetNumberOfShaderBuilds() == builds, "the edit rebuilt no shader")
+
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
