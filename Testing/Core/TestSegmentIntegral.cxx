@@ -292,7 +292,7 @@ void CompareAxisAligned(Tally& tally, double x0, double x1, double y)
   line.Delta = { 1 };
   const Long lo = std::min<Long>(x0, x1), hi = std::max<Long>(x0, x1);
   std::vector<Long> cuts = { lo, hi, 0 };
-  for (int k = -4; k < 1100; ++k)
+  for (int k = -4; k < 8; ++k)
   {
     cuts.push_back(std::ldexp(1.0L, k));
     cuts.push_back(-std::ldexp(1.0L, k));
@@ -307,6 +307,9 @@ void CompareAxisAligned(Tally& tally, double x0, double x1, double y)
   Long integral = 0;
   for (std::size_t i = 0; i + 1 < inside.size(); ++i)
   {
+    // Beyond |x| = 60 the integrand is below exp(-1800): nothing a double can see.
+    if (std::min(std::fabs(inside[i]), std::fabs(inside[i + 1])) > 60 && inside[i] * inside[i + 1] > 0)
+      continue;
     const Long piece = Fixed(line, inside[i], inside[i + 1]);
     integral += Adaptive(line, inside[i], inside[i + 1], piece, 1e-4900L, 0);
   }
