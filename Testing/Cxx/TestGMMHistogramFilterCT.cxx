@@ -17,9 +17,9 @@
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkTable.h"
-#include "vtkTimerLog.h"
 #include "vtkVariant.h"
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -70,13 +70,12 @@ void CheckVolume(const std::string& dataDir, const Expectation& e)
   vtkNew<vtkGMMHistogramFilter> filter;
   filter->SetInputConnection(reader->GetOutputPort());
   reader->Update();
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
+  const auto start = std::chrono::steady_clock::now();
   filter->Update();
-  timer->StopTimer();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkTable* t = filter->GetTableOutput();
   const vtkIdType k = t->GetNumberOfRows();
-  std::cout << label << ": " << k << " components in " << timer->GetElapsedTime() << " s, "
+  std::cout << label << ": " << k << " components in " << seconds << " s, "
             << filter->GetNumberOfNonEmptyBins() << " non-empty bins, mean log-likelihood "
             << filter->GetMeanLogLikelihood() << "\n";
   double weights = 0.0;

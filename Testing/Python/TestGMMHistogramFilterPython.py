@@ -1,0 +1,59 @@
+"""vtkGMMHistogramFilter from Python on the Engine CT: the pipeline runs, the
+mixture table has one row per ETF with the documented columns, the weights sum
+to 1 and the histogram counts add up to the voxel count."""
+import argparse
+import os
+import sys
+
+from vtkmodules.vtkIOImage import vtkNrrdReader
+
+from vtketf import vtkEllipsoidalGaussianTransferFunction, vtkGMMHistogramFilter
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("-D", dest="data", default=".")
+    parser.add_argument("-V", dest="baseline", default=None)
+    parser.add_argument("-T", dest="temp", default=None)
+    args, _ = parser.parse_known_args()
+
+    reader = vtkNrrdReader()
+    reader.SetFileName(os.path.join(args.data, "engine_ct.nhdr"))
+    gmm = vtkGMMHistogramFilter()
+    gmm.SetInputConnection(reader.GetOutputPort())
+    gmm.SetMaximumNumberOfComponents(4)
+    gmm.SetComponentCountCriterionToFixed()
+    gmm.Update()
+
+    failures = []
+
+    def check(ok, what):
+        if not ok:
+            failures.append(what)
+            print("FAILED:", what)
+
+    tf = gmm.GetTransferFunction()
+    check(isinstance(tf, vtkEllipsoidalGaussianTransferFunction), "GetTransferFunction type")
+    table = gmm.GetOutputDataObject(1)
+    columns = [table.GetColumnName(c) for c in range(table.GetNumberOfColumns())]
+    check(columns == ["Weight", "Mean0", "Mean1", "Cov00", "Cov01", "Cov11"], "table columns %s" % columns)
+    check(table.GetNumberOfRows() == 4, "4 rows with FIXED k = 4, got %d" % table.GetNumberOfRows())
+    check(tf.GetNumberOfFunctions() == table.GetNumberOfRows(), "one ETF per table row")
+    weights = sum(table.GetValueByName(r, "Weight").ToDouble() for r in range(table.GetNumberOfRows()))
+    check(abs(weights - 1.0) < 1e-9, "weights sum to 1, got %r" % weights)
+
+    histogram = gmm.GetOutput()
+    check(histogram.GetDimensions() == (256, 256, 1), "256 x 256 x 1 histogram")
+    counts = histogram.GetPointData().GetArray("Count")
+    total = sum(counts.GetValue(i) for i in range(counts.GetNumberOfTuples()))
+    voxels = reader.GetOutput().GetNumberOfPoints()
+    check(total == voxels, "counts sum to the voxel count (%r vs %r)" % (total, voxels))
+
+    inserted = gmm.InsertComponents(1)
+    check(inserted == 1 and tf.GetNumberOfFunctions() == 5, "InsertComponents(1) from Python")
+    print("components:", tf.GetNumberOfFunctions(), "skipped voxels:", gmm.GetNumberOfSkippedVoxels())
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
