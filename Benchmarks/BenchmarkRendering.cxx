@@ -302,8 +302,13 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     double MaximumStep;
     double Tolerance;
   };
-  const Setting settings[] = { { 1.0, 1e-5 }, { 0.5, 1e-6 }, { 0.25, 1e-6 }, { 0.125, 1e-7 },
+  std::vector<Setting> settings = { { 1.0, 1e-5 }, { 0.5, 1e-6 }, { 0.25, 1e-6 }, { 0.125, 1e-7 },
     { 0.0625, 1e-8 } };
+  if (bench.Opt.Quick)
+  {
+    settings.pop_back();
+  }
+  const std::size_t finest = settings.size() - 1;
   std::vector<vtkSmartPointer<vtkImageData>> images;
   std::vector<double> times;
   std::vector<long long> steps;
@@ -315,7 +320,7 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     steps.push_back(bench.Reference->GetLastSubSteps());
   }
   std::printf("\nReference convergence on %s (%d x %d), against max step %.4g voxel:\n",
-    d.Name.c_str(), bench.Opt.ImageSize, bench.Opt.ImageSize, settings[4].MaximumStep);
+    d.Name.c_str(), bench.Opt.ImageSize, bench.Opt.ImageSize, settings[finest].MaximumStep);
   std::printf("  %-10s %-9s %-12s %-12s %-12s %-9s\n", "max step", "tol", "RMSE", "max", "vs half",
     "time s");
   for (std::size_t i = 0; i + 1 < images.size(); ++i)
@@ -325,11 +330,13 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     std::printf("  %-10.4g %-9.0e %-12.3e %-12.3e %-12.3e %-9.2f (%lld sub-steps)\n",
       settings[i].MaximumStep, settings[i].Tolerance, e.Rmse, e.Maximum, h.Maximum, times[i],
       steps[i]);
+    csv.flush();
     csv << d.Name << "," << settings[i].MaximumStep << "," << settings[i].Tolerance << "," << e.Rmse
         << "," << e.Maximum << "," << h.Maximum << "," << times[i] << "\n";
   }
-  std::printf("  %-10.4g %-9.0e %-12s %-12s %-12s %-9.2f (%lld sub-steps)\n", settings[4].MaximumStep,
-    settings[4].Tolerance, "-", "-", "-", times[4], steps[4]);
+  std::printf("  %-10.4g %-9.0e %-12s %-12s %-12s %-9.2f (%lld sub-steps)\n",
+    settings[finest].MaximumStep, settings[finest].Tolerance, "-", "-", "-", times[finest],
+    steps[finest]);
 }
 
 void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& distances,
@@ -489,6 +496,7 @@ void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
 
 int main(int argc, char* argv[])
 {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // progress shows when piped
   Options options;
   for (int i = 1; i < argc; ++i)
   {
@@ -563,6 +571,27 @@ int main(int argc, char* argv[])
   for (const Dataset& d : datasets)
   {
     Skipping(bench, d, skipping);
+  }
+  {
+    // The Engine's automatic set puts ETFs on the air point mass (value ~0),
+    // which fogs the whole box; the same set with those hidden, as a user
+    // would, is where skipping has empty space to skip.
+    Dataset withoutAir = datasets[0];
+    withoutAir.Name = "engine-air-hidden";
+    withoutAir.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+    withoutAir.Functions->DeepCopy(datasets[0].Functions);
+    double range[2];
+    withoutAir.Image->GetPointData()->GetScalars()->GetRange(range, 0);
+    for (int j = 0; j < withoutAir.Functions->GetNumberOfFunctions(); ++j)
+    {
+      double c[2];
+      withoutAir.Functions->GetCenter(j, c);
+      if (c[0] < range[0] + 0.05 * (range[1] - range[0]))
+      {
+        withoutAir.Functions->SetVisibility(j, false);
+      }
+    }
+    Skipping(bench, withoutAir, skipping);
   }
 
   std::ofstream edits(out + "rendering_edit.csv");

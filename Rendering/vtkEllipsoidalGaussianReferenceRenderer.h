@@ -92,7 +92,7 @@ public:
   ///@{
   /**
    * Largest and smallest sub-step in voxels (the smallest spacing) and the
-   * refinement tolerance on a sub-step's optical depth. Defaults 1/8, 1/128
+   * refinement tolerance on a sub-step's optical depth. Defaults 1/4, 1/128
    * and 1e-6 (see Documentation/reference-renderer.md for the convergence).
    */
   vtkSetClampMacro(MaximumStep, double, 1e-6, 16.0);
@@ -136,7 +136,7 @@ protected:
 
   int ImageSize[2] = { 256, 256 };
   int FeatureMode = VALUE_GRADIENT;
-  double MaximumStep = 0.125;
+  double MaximumStep = 0.25;
   double MinimumStep = 1.0 / 128.0;
   double Tolerance = 1e-6;
   double TerminationTransmittance = 1e-7;
