@@ -303,6 +303,38 @@ void TestAnalyticVersusPointSampled()
   Check(en < 0.006, text);
 }
 
+// Two fields: component 0 = 100 in the left half, 200 in the right half,
+// component 1 = 50 at the top (y >= 16), 0 below. An ETF at (200, 50) must
+// light only the top-right quadrant; value-gradient mode ignores component 1.
+void TestTwoFields()
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(32, 32, 32);
+  image->AllocateScalars(VTK_FLOAT, 2);
+  auto* p = static_cast<float*>(image->GetScalarPointer());
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i, p += 2)
+      {
+        p[0] = i < 16 ? 100.0f : 200.0f;
+        p[1] = j < 16 ? 0.0f : 50.0f;
+      }
+  Scene scene(image, 0.5);
+  const double center[2] = { 200.0, 50.0 }, covariance[3] = { 25.0, 0.0, 25.0 };
+  const double white[3] = { 1.0, 1.0, 1.0 };
+  scene.Functions->AddFunction(center, covariance, 0.2, white);
+  scene.Mapper->SetFeatureModeToTwoFields();
+  std::vector<float> rgba = scene.Render();
+  const float topRight = rgba[4 * PixelAt(26.0, 26.0) + 3];
+  const float topLeft = rgba[4 * PixelAt(5.0, 26.0) + 3];
+  const float bottomRight = rgba[4 * PixelAt(26.0, 5.0) + 3];
+  char text[200];
+  std::snprintf(text, sizeof(text), "two fields: top-right alpha %.3f > 0.9, top-left %.4f and bottom-right %.4f < 1e-3",
+    topRight, topLeft, bottomRight);
+  Check(topRight > 0.9f && topLeft < 1e-3f && bottomRight < 1e-3f, text);
+  Check(AllFinite(rgba), "two fields: all pixels finite");
+}
+
 // Bad states: no transfer function, too many ETFs. Neither may crash.
 void TestBadStates()
 {
@@ -328,7 +360,8 @@ void TestBadStates()
 
 int TestEllipsoidalGaussianVolumeMapper(int, char*[])
 {
-  for (auto test : { &TestUniformSlab, &TestSpheres, &TestAnalyticVersusPointSampled, &TestBadStates })
+  for (auto test : { &TestUniformSlab, &TestSpheres, &TestAnalyticVersusPointSampled, &TestTwoFields,
+         &TestBadStates })
   {
     auto start = std::chrono::steady_clock::now();
     test();
