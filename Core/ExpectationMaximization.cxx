@@ -318,29 +318,39 @@ void SortSpatially(const WeightedSamples& samples, std::vector<std::size_t>& ord
     }
   }
   const double cells = static_cast<double>((1u << bits) - 1);
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
-  keyed.reserve(order.size());
-  for (std::size_t i : order)
+  std::vector<std::uint32_t> keys(order.size());
+  for (std::size_t r = 0; r < order.size(); ++r)
   {
-    std::uint64_t key = 0;
+    std::uint32_t key = 0;
     for (int a = 0; a < d; ++a)
     {
       const double range = high[a] - low[a];
-      const std::uint64_t cell = range > 0.0
-        ? static_cast<std::uint64_t>((samples.Point(i)[a] - low[a]) / range * cells)
-        : 0;
+      const std::uint32_t cell = range > 0.0
+        ? static_cast<std::uint32_t>((samples.Point(order[r])[a] - low[a]) / range * cells)
+        : 0u;
       for (int bit = 0; bit < bits; ++bit)
       {
         key |= ((cell >> bit) & 1u) << (bit * d + a);
       }
     }
-    keyed.emplace_back(key, i);
+    keys[r] = key;
   }
-  std::sort(keyed.begin(), keyed.end());
-  for (std::size_t r = 0; r < keyed.size(); ++r)
+  // Counting sort on the key: linear time, stable (ties keep input order).
+  std::vector<std::size_t> offsets((std::size_t(1) << (bits * d)) + 1, 0);
+  for (std::uint32_t key : keys)
   {
-    order[r] = keyed[r].second;
+    ++offsets[key + 1];
   }
+  for (std::size_t c = 1; c < offsets.size(); ++c)
+  {
+    offsets[c] += offsets[c - 1];
+  }
+  std::vector<std::size_t> sorted(order.size());
+  for (std::size_t r = 0; r < order.size(); ++r)
+  {
+    sorted[offsets[keys[r]]++] = order[r];
+  }
+  order.swap(sorted);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <random>
@@ -346,9 +347,19 @@ etf::WeightedSamples EngineLikeHistogram()
   return histogram;
 }
 
-double Milliseconds(std::chrono::steady_clock::time_point start)
+/// Wall and process CPU milliseconds since a start (the machine is shared:
+/// CPU time shows the cost when other jobs take the cores).
+struct Stopwatch
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::chrono::steady_clock::time_point Wall = std::chrono::steady_clock::now();
+  std::clock_t Cpu = std::clock();
+};
+
+std::ostream& operator<<(std::ostream& os, const Stopwatch& start)
+{
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start.Wall).count();
+  const double cpu = 1000.0 * static_cast<double>(std::clock() - start.Cpu) / CLOCKS_PER_SEC;
+  return os << wall << " ms wall, " << cpu << " ms CPU";
 }
 
 void PrintTimings()
@@ -360,20 +371,21 @@ void PrintTimings()
   for (int k = 3; k <= 6; ++k)
   {
     settings.MaximumComponents = k;
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch start;
     etf::GreedyReport report;
     const etf::GaussianMixture fit = etf::FitGreedyMixture(histogram, settings, &report);
-    std::cout << "  one-round to k=" << k << ": " << Milliseconds(start) << " ms, mean log-likelihood "
-              << report.MeanLogLikelihood << "\n";
+    std::cout << "  one-round to k=" << k << ": " << start << ", " << report.EMIterations
+              << " EM iterations, mean log-likelihood " << report.MeanLogLikelihood << "\n";
     ETF_CHECK(static_cast<int>(fit.Size()) == k && IsValidMixture(fit));
   }
   settings.MaximumComponents = 1;
   etf::GaussianMixture mixture = etf::FitGreedyMixture(histogram, settings);
   for (int k = 2; k <= 6; ++k)
   {
-    const auto start = std::chrono::steady_clock::now();
-    ETF_CHECK(etf::InsertComponent(histogram, mixture, settings));
-    std::cout << "  insertion to k=" << k << ": " << Milliseconds(start) << " ms\n";
+    const Stopwatch start;
+    etf::GreedyReport report;
+    ETF_CHECK(etf::InsertComponent(histogram, mixture, settings, &report));
+    std::cout << "  insertion to k=" << k << ": " << start << ", " << report.EMIterations << " EM iterations\n";
   }
 }
 
