@@ -163,6 +163,10 @@ struct RangeFunctor
 struct LocalHistogram
 {
   std::vector<vtkIdType> Counts;
+  // Per bin, the sums of the two features of the voxels that fell in it: the
+  // mixture is fitted to bin centroids, not bin centres, so a point mass such
+  // as the Engine's air at exactly (0, 0) is not moved half a bin away.
+  std::vector<double> FeatureSums;
   vtkIdType Skipped = 0;
   vtkIdType OutOfRange = 0;
 };
@@ -190,12 +194,15 @@ struct HistogramFunctor
   }
   void Initialize()
   {
-    this->Local.Local().Counts.assign(static_cast<std::size_t>(this->Bins[0]) * this->Bins[1], 0);
+    const std::size_t bins = static_cast<std::size_t>(this->Bins[0]) * this->Bins[1];
+    this->Local.Local().Counts.assign(bins, 0);
+    this->Local.Local().FeatureSums.assign(2 * bins, 0.0);
   }
   void operator()(vtkIdType kBegin, vtkIdType kEnd)
   {
     LocalHistogram& h = this->Local.Local();
     vtkIdType* counts = h.Counts.data();
+    double* sums = h.FeatureSums.data();
     vtkIdType skipped = 0, outOfRange = 0;
     const double min0 = this->Range[0][0], max0 = this->Range[0][1], scale0 = this->BinsPerUnit[0];
     const double min1 = this->Range[1][0], max1 = this->Range[1][1], scale1 = this->BinsPerUnit[1];
@@ -217,7 +224,10 @@ struct HistogramFunctor
             ++outOfRange;
             return;
           }
-          ++counts[b0 + static_cast<std::size_t>(n0) * b1];
+          const std::size_t b = b0 + static_cast<std::size_t>(n0) * b1;
+          ++counts[b];
+          sums[2 * b] += f0;
+          sums[2 * b + 1] += f1;
         });
       }
     }
@@ -226,12 +236,18 @@ struct HistogramFunctor
   }
   void Reduce()
   {
-    this->Result.Counts.assign(static_cast<std::size_t>(this->Bins[0]) * this->Bins[1], 0);
+    const std::size_t bins = static_cast<std::size_t>(this->Bins[0]) * this->Bins[1];
+    this->Result.Counts.assign(bins, 0);
+    this->Result.FeatureSums.assign(2 * bins, 0.0);
     for (const LocalHistogram& h : this->Local)
     {
       for (std::size_t b = 0; b < h.Counts.size(); ++b)
       {
         this->Result.Counts[b] += h.Counts[b];
+      }
+      for (std::size_t b = 0; b < h.FeatureSums.size(); ++b)
+      {
+        this->Result.FeatureSums[b] += h.FeatureSums[b];
       }
       this->Result.Skipped += h.Skipped;
       this->Result.OutOfRange += h.OutOfRange;
@@ -745,9 +761,10 @@ int vtkGMMHistogramFilter::RequestData(
       counts->SetValue(static_cast<vtkIdType>(b), static_cast<double>(c));
       if (c > 0)
       {
-        const double centre[2] = { result.Range[0][0] + (b0 + 0.5) * width[0],
-          result.Range[1][0] + (b1 + 0.5) * width[1] };
-        samples.Add(centre, static_cast<double>(c));
+        const double* sums = result.Histogram.FeatureSums.data() + 2 * b;
+        const double centroid[2] = { sums[0] / static_cast<double>(c),
+          sums[1] / static_cast<double>(c) };
+        samples.Add(centroid, static_cast<double>(c));
       }
     }
   }

@@ -19,8 +19,8 @@
  * Mean0, Mean1, Cov00, Cov01, Cov11 in feature units.
  * GetTransferFunction(): the fitted set of ETFs, owned by the filter.
  *
- * The mixture is fitted by greedy EM on the non-empty bins (bin centres
- * weighted by counts) with covariance floor etf::BinCovarianceFloor(bin widths).
+ * The mixture is fitted by greedy EM on the non-empty bins (the centroid of
+ * each bin's voxel features, weighted by its count) with covariance floor etf::BinCovarianceFloor(bin widths).
  *
  * Invalid voxels (a non-finite value, or a non-finite neighbour read by the
  * gradient) are skipped and counted (GetNumberOfSkippedVoxels). Voxels outside
