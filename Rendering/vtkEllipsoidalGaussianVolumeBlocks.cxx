@@ -1,51 +1,13 @@
 #include "vtkEllipsoidalGaussianVolumeBlocks.h"
 
+#include "BoxBound.h" // etf::MaximumGaussianOverBox
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-namespace
-{
-// min over t in [lo, hi] of p t^2 + 2 q t + r (p > 0), the 1D edge problem.
-double MinimumQuadraticOnInterval(double p, double q, double r, double lo, double hi)
-{
-  double t = p > 0.0 ? std::min(std::max(-q / p, lo), hi) : (q > 0.0 ? lo : hi);
-  return p * t * t + 2.0 * q * t + r;
-}
-} // namespace
-
-//------------------------------------------------------------------------------
-double vtkEllipsoidalGaussianVolumeBlocks::MaximumGaussianOverBox(
-  const double center[2], const double w[4], const double lo[2], const double hi[2])
-{
-  if (center[0] >= lo[0] && center[0] <= hi[0] && center[1] >= lo[1] && center[1] <= hi[1])
-  {
-    return 1.0;
-  }
-  // P = W^T W; q(x) = (x - mu)^T P (x - mu) is convex with its minimum outside
-  // the box, so the box minimum lies on one of the four edges.
-  const double p00 = w[0] * w[0] + w[2] * w[2];
-  const double p01 = w[0] * w[1] + w[2] * w[3];
-  const double p11 = w[1] * w[1] + w[3] * w[3];
-  double best = std::numeric_limits<double>::infinity();
-  for (int side = 0; side < 2; ++side)
-  {
-    // Edges with feature 0 fixed: t = x1 - mu1 free.
-    double d0 = (side == 0 ? lo[0] : hi[0]) - center[0];
-    best = std::min(best,
-      MinimumQuadraticOnInterval(
-        p11, p01 * d0, p00 * d0 * d0, lo[1] - center[1], hi[1] - center[1]));
-    // Edges with feature 1 fixed: t = x0 - mu0 free.
-    double d1 = (side == 0 ? lo[1] : hi[1]) - center[1];
-    best = std::min(best,
-      MinimumQuadraticOnInterval(
-        p00, p01 * d1, p11 * d1 * d1, lo[0] - center[0], hi[0] - center[0]));
-  }
-  return std::exp(-0.5 * std::max(best, 0.0));
-}
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeBlocks::GetBlockCounts(int counts[3]) const
@@ -216,7 +178,8 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
     double depth = 0.0;
     for (const Gaussian& g : gaussians)
     {
-      depth += g.Tau * this->BlockDiagonal * MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
+      depth +=
+        g.Tau * this->BlockDiagonal * etf::MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
     }
     if (depth > opticalDepth)
     {

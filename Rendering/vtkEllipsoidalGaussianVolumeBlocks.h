@@ -13,7 +13,8 @@
  * components and the largest voxel gradient magnitude.
  *
  * A block is active when sum_j tau_j diag max_{box} g_j exceeds the optical
- * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, diag the block's
+ * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, its box maximum from etf::MaximumGaussianOverBox
+ * of Core/BoxBound.h, diag the block's
  * world diagonal: the longest chord a ray can skip through it).
  */
 #ifndef vtkEllipsoidalGaussianVolumeBlocks_h
@@ -44,10 +45,6 @@ public:
 
   /** Set the active flags for these Gaussians; opticalDepth is the per-block bound. */
   void ComputeActiveFlags(const std::vector<Gaussian>& gaussians, double opticalDepth);
-
-  /** max over the box [lo, hi] of exp(-|W (x - center)|^2 / 2), exact. */
-  static double MaximumGaussianOverBox(
-    const double center[2], const double whitening[4], const double lo[2], const double hi[2]);
 
   int GetBlockSize() const { return this->BlockSize; }
   void GetBlockCounts(int counts[3]) const;
