@@ -15,7 +15,9 @@ namespace etf
 enum class ComponentCountCriterion
 {
   Fixed,          // insert until MaximumComponents
-  BIC,            // stop when BIC (total weight as sample count) stops falling
+  BIC,            // stop when BIC (total weight as sample count) stops falling;
+                  // with voxel counts of millions the log(N) penalty is tiny
+                  // per unit weight, so BIC rarely stops early on volumes
   LikelihoodGain, // stop when the mean log-likelihood gain < MinimumGain
 };
 
@@ -54,8 +56,11 @@ GaussianMixture FitGreedyMixture(const WeightedSamples& samples, const GreedySet
   GreedyReport* report = nullptr);
 
 /// Multi-round: insert one component into an existing (possibly user-edited)
-/// mixture and refit the unlocked components. Returns false (mixture
-/// untouched) when no candidate raises the likelihood.
+/// mixture and refit the unlocked components. Locked components stay
+/// bit-identical; the new one takes its weight from the unlocked ones only
+/// (all of 1 - sum(locked) when every component is locked). Returns false
+/// (mixture untouched) when no candidate raises the likelihood after the
+/// refit, when the locked weights leave no room, or for invalid input.
 bool InsertComponent(const WeightedSamples& samples, GaussianMixture& mixture,
   const GreedySettings& settings, GreedyReport* report = nullptr);
 
