@@ -1,6 +1,10 @@
   // Per-ray set-up of the ETF ray loop.
   etf_textureSize = vec3(textureSize(in_volume[0], 0));
   etf_voxelStep = 1.0 / etf_textureSize;
-  etf_hasPrevious = false;
   etf_segmentLength = length(g_dirStep * etf_textureSize * in_cellSpacing[0]);
   etf_logSegmentLength = log(max(etf_segmentLength, 1e-30));
+  // The first sample lies g_rayJitter inside the box: start the first segment
+  // at the entry point itself, so that segments cover the ray from the entry
+  // (as point sampling's D-weighted samples do) instead of losing one step.
+  etf_previousFeature = etf_features(clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]));
+  etf_hasPrevious = true;

@@ -151,14 +151,14 @@ void TestUniformSlab()
   const double white[3] = { 1.0, 1.0, 1.0 };
   scene.Functions->AddFunction(center, covariance, 0.05, white);
   const double tau = -std::log(1.0 - 0.05);
-  // Samples start one step inside the box and segments join samples: the
-  // integrated length is between L - 2D and L - D, L = 31.
-  // Point sampling counts one sample more: between L - D and L.
+  // Samples start one step inside the box; segments start at the entry point
+  // and end at the last sample, point samples weigh D each: the integrated
+  // length is between L - D and L, L = 31, in every mode.
   const double g = std::exp(-0.5);
   for (int mode = 0; mode < 3; ++mode)
   {
-    const double lengthHigh = 31.0 - (mode == 2 ? 0.0 : 0.5);
-    const double lengthLow = 31.0 - (mode == 2 ? 0.5 : 1.0);
+    const double lengthHigh = 31.0;
+    const double lengthLow = 31.0 - 0.5;
     const double alphaLow = 1.0 - std::exp(-tau * g * lengthLow);
     const double alphaHigh = 1.0 - std::exp(-tau * g * lengthHigh);
     scene.Mapper->SetIntegrationMode(mode);

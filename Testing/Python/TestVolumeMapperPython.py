@@ -64,9 +64,9 @@ def main():
     window.GetRGBAPixelData(0, 0, 63, 63, 0, pixels)
     alpha = pixels.GetValue(4 * (32 * 64 + 32) + 3)
     tau = -math.log(1.0 - 0.1)
-    # Integrated length between L - 2D and L - D (segments join samples), L = 15.
-    low = 1.0 - math.exp(-tau * math.exp(-0.5) * 14.0)
-    high = 1.0 - math.exp(-tau * math.exp(-0.5) * 14.5)
+    # Integrated length between L - D and L (from the entry to the last sample), L = 15.
+    low = 1.0 - math.exp(-tau * math.exp(-0.5) * 14.5)
+    high = 1.0 - math.exp(-tau * math.exp(-0.5) * 15.0)
     check(low - 0.005 < alpha < high + 0.005,
           "centre alpha %.4f in [%.4f, %.4f]" % (alpha, low, high))
     check(mapper.GetNumberOfVolumeUploads() == 1, "one volume upload")
