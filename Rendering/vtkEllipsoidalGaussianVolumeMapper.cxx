@@ -444,4 +444,7 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "NumberOfVolumeUploads: " << this->NumberOfVolumeUploads << "\n";
   os << indent << "NumberOfBlockUpdates: " << this->NumberOfBlockUpdates << "\n";
   os << indent << "NumberOfRenders: " << this->NumberOfRenders << "\n";
+  os << indent << "WarnedNoTransferFunction: " << this->Impl->WarnedNoTransferFunction << "\n";
+  os << indent << "WarnedTooManyFunctions: " << this->Impl->WarnedTooManyFunctions << "\n";
+  os << indent << "WarnedBadInput: " << this->Impl->WarnedBadInput << "\n";
 }
