@@ -1,8 +1,8 @@
 // Rendering benchmark: error against the exact CPU reference versus frame
 // time, for the mapper's ANALYTIC, NUMERICAL and POINT_SAMPLED modes and for
 // VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table), over
-// sample distances 0.125 .. 2 voxels, on the Engine (shrunk by 2 to keep
-// llvmpipe and the reference fast) and the tooth; plus frame times for
+// sample distances 0.125 .. 2 voxels, on the Engine and the tooth (both shrunk by 2 to keep
+// llvmpipe and the reference fast); plus frame times for
 // k = 3..6 ETFs (analytic vs numerical), empty-space skipping on vs off, and
 // the frame right after an ETF edit vs an ordinary frame.
 //
@@ -142,6 +142,26 @@ vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> AutomaticFunctions(
   return functions;
 }
 
+// The set with every ETF centred on the lowest 5% of the value range hidden.
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> HideAir(
+  vtkEllipsoidalGaussianTransferFunction* all, vtkImageData* image)
+{
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  functions->DeepCopy(all);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  for (int j = 0; j < functions->GetNumberOfFunctions(); ++j)
+  {
+    double c[2];
+    functions->GetCenter(j, c);
+    if (c[0] < range[0] + 0.05 * (range[1] - range[0]))
+    {
+      functions->SetVisibility(j, false);
+    }
+  }
+  return functions;
+}
+
 vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> ToothFunctions()
 {
   auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
@@ -220,6 +240,7 @@ public:
     this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Stock->SetAutoAdjustSampleDistances(0);
     this->Volume->SetMapper(this->Mapper);
+    this->ShowStock(false);
     this->Renderer->ResetCamera();
     this->Home->DeepCopy(this->Renderer->GetActiveCamera());
   }
@@ -232,6 +253,12 @@ public:
     camera->Elevation(20.0);
     camera->OrthogonalizeViewUp();
     this->Renderer->ResetCameraClippingRange();
+  }
+
+  void ShowStock(bool stock)
+  {
+    this->Renderer->RemoveAllViewProps();
+    this->Renderer->AddVolume(stock ? this->StockVolume.Get() : this->Volume.Get());
   }
 
   double TimedRender()
@@ -270,6 +297,7 @@ public:
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolume> StockVolume;
   vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Stock;
   vtkNew<vtkEllipsoidalGaussianReferenceRenderer> Reference;
@@ -304,10 +332,7 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
   };
   std::vector<Setting> settings = { { 1.0, 1e-5 }, { 0.5, 1e-6 }, { 0.25, 1e-6 }, { 0.125, 1e-7 },
     { 0.0625, 1e-8 } };
-  if (bench.Opt.Quick)
-  {
-    settings.pop_back();
-  }
+  settings.pop_back(); // 1/16 voxel costs minutes on 2 cores; 1/8 is the finest kept
   const std::size_t finest = settings.size() - 1;
   std::vector<vtkSmartPointer<vtkImageData>> images;
   std::vector<double> times;
@@ -376,8 +401,11 @@ void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& 
           d.Functions, d.Image, world, d.Voxel, 256));
         tf2d->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
         bench.Stock->SetSampleDistance(world);
-        bench.Volume->SetMapper(bench.Stock);
-        bench.Volume->SetProperty(tf2d);
+        // A volume of its own: our mapper's shader replacements live on the
+        // vtkVolume's shader property and would be picked up by the stock mapper.
+        bench.StockVolume->SetMapper(bench.Stock);
+        bench.StockVolume->SetProperty(tf2d);
+        bench.ShowStock(true);
         bench.View(0);
         bench.Window->Render(); // upload before timing
       }
@@ -409,8 +437,7 @@ void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& 
       csv.flush();
     }
   }
-  bench.Volume->SetProperty(bench.Property);
-  bench.Volume->SetMapper(bench.Mapper);
+  bench.ShowStock(false);
 }
 
 double MedianOrbit(Bench& bench)
@@ -435,7 +462,7 @@ void FunctionCount(Bench& bench, const Dataset& d, std::ofstream& csv)
   std::printf("  %-4s %-12s %-12s\n", "k", "analytic s", "numerical s");
   for (int k = 3; k <= 6; ++k)
   {
-    auto functions = AutomaticFunctions(d.Image, k);
+    auto functions = HideAir(AutomaticFunctions(d.Image, k), d.Image);
     bench.Mapper->SetTransferFunction(functions);
     double t[2];
     for (int mode = 0; mode < 2; ++mode)
@@ -527,8 +554,12 @@ int main(int argc, char* argv[])
     Dataset engine{ "engine", Load(options.DataDirectory + "/engine_ct.nhdr", 2), nullptr, 2.0 };
     engine.Functions = AutomaticFunctions(engine.Image, 3);
     datasets.push_back(engine);
-    Dataset tooth{ "tooth", Load(options.DataDirectory + "/tooth_ct.nhdr", options.Quick ? 2 : 1),
-      ToothFunctions(), options.Quick ? 2.0 : 1.0 };
+    // The automatic set puts ETFs on the air point mass (value ~0, 32% of the
+    // voxels), which fogs the whole box; the benchmark hides those, as a user
+    // would (the unhidden set is measured for skipping too).
+    datasets[0].Functions = HideAir(engine.Functions, engine.Image);
+    // Shrunk by 2 as well: the CPU reference dominates the run time.
+    Dataset tooth{ "tooth", Load(options.DataDirectory + "/tooth_ct.nhdr", 2), ToothFunctions(), 2.0 };
     datasets.push_back(tooth);
   }
   for (const Dataset& d : datasets)
@@ -542,8 +573,9 @@ int main(int argc, char* argv[])
       double c[2], r[2];
       d.Functions->GetCenter(j, c);
       d.Functions->GetRadii(j, r);
-      std::printf("  ETF %d: centre (%.2f, %.2f) radii (%.2f, %.2f) angle %.1f opacity %.3f\n", j, c[0],
-        c[1], r[0], r[1], d.Functions->GetAngle(j), d.Functions->GetPeakOpacity(j));
+      std::printf("  ETF %d: centre (%.2f, %.2f) radii (%.2f, %.2f) angle %.1f opacity %.3f%s\n", j,
+        c[0], c[1], r[0], r[1], d.Functions->GetAngle(j), d.Functions->GetPeakOpacity(j),
+        d.Functions->GetVisibility(j) ? "" : " (hidden)");
     }
   }
 
@@ -557,6 +589,7 @@ int main(int argc, char* argv[])
   errors << "dataset,method,sample_distance_voxels,median_frame_s,rmse,max_error\n";
   const std::vector<double> distances = options.Quick ? std::vector<double>{ 0.25, 0.5, 1.0, 2.0 }
                                                       : std::vector<double>{ 0.125, 0.25, 0.5, 1.0, 2.0 };
+  // Engine and tooth both shrunk by 2 (128 x 128 x 64, 51 x 47 x 80).
   for (const Dataset& d : datasets)
   {
     ErrorVersusTime(bench, d, distances, errors);
@@ -573,25 +606,10 @@ int main(int argc, char* argv[])
     Skipping(bench, d, skipping);
   }
   {
-    // The Engine's automatic set puts ETFs on the air point mass (value ~0),
-    // which fogs the whole box; the same set with those hidden, as a user
-    // would, is where skipping has empty space to skip.
-    Dataset withoutAir = datasets[0];
-    withoutAir.Name = "engine-air-hidden";
-    withoutAir.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
-    withoutAir.Functions->DeepCopy(datasets[0].Functions);
-    double range[2];
-    withoutAir.Image->GetPointData()->GetScalars()->GetRange(range, 0);
-    for (int j = 0; j < withoutAir.Functions->GetNumberOfFunctions(); ++j)
-    {
-      double c[2];
-      withoutAir.Functions->GetCenter(j, c);
-      if (c[0] < range[0] + 0.05 * (range[1] - range[0]))
-      {
-        withoutAir.Functions->SetVisibility(j, false);
-      }
-    }
-    Skipping(bench, withoutAir, skipping);
+    Dataset withAir = datasets[0];
+    withAir.Name = "engine-air-visible";
+    withAir.Functions = AutomaticFunctions(withAir.Image, 3);
+    Skipping(bench, withAir, skipping);
   }
 
   std::ofstream edits(out + "rendering_edit.csv");

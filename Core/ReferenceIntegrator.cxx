@@ -248,7 +248,8 @@ void ReferenceIntegrator::IntegrateInterval(
   }
   // The allowed error per sub-step scales with its length, so the ray's total
   // optical-depth error stays near Tolerance * length / MaximumStep.
-  const double allowed = this->Tolerance * length / this->MaximumStep;
+  const double allowed = std::max(
+    this->Tolerance * length / this->MaximumStep, this->RelativeTolerance * std::fabs(halves));
   bool refine = std::fabs(whole - halves) > allowed;
   if (!refine && this->ColorQuadratureNodes >= 2 && this->Functions.size() > 1 &&
     halves > allowed)

@@ -68,6 +68,11 @@ public:
   /// Refinement tolerance on a sub-step's optical depth (absolute). Default 1e-6.
   void SetTolerance(double tolerance) { this->Tolerance = tolerance; }
   double GetTolerance() const { return this->Tolerance; }
+  /// Optional relative refinement tolerance (default 0, off): a sub-step is
+  /// also accepted when the one- and two-piece depths agree to this fraction
+  /// of its depth, which bounds the ray's relative optical-depth error.
+  void SetRelativeTolerance(double tolerance) { this->RelativeTolerance = tolerance; }
+  double GetRelativeTolerance() const { return this->RelativeTolerance; }
   /// Stop when the transmittance falls below this (0 disables). Default 1e-7:
   /// the colour then changes by less than 1e-7 per channel.
   void SetTerminationTransmittance(double t) { this->TerminationTransmittance = t; }
@@ -121,6 +126,7 @@ private:
   double MaximumStep = 0.25;
   double MinimumStep = 1.0 / 256.0;
   double Tolerance = 1e-6;
+  double RelativeTolerance = 0.0;
   double TerminationTransmittance = 1e-7;
   int ColorQuadratureNodes = 0;
 };

@@ -424,6 +424,7 @@ bool vtkEllipsoidalGaussianReferenceRenderer::Render()
   etf::ReferenceIntegrator prototype;
   prototype.SetFunctions(functions);
   prototype.SetTolerance(this->Tolerance);
+  prototype.SetRelativeTolerance(this->RelativeTolerance);
   prototype.SetTerminationTransmittance(this->TerminationTransmittance);
   prototype.SetColorQuadratureNodes(this->ColorQuadratureNodes);
   std::atomic<long long> subSteps(0);
@@ -508,6 +509,7 @@ void vtkEllipsoidalGaussianReferenceRenderer::PrintSelf(ostream& os, vtkIndent i
   os << indent << "MaximumStep: " << this->MaximumStep << " voxels\n";
   os << indent << "MinimumStep: " << this->MinimumStep << " voxels\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";
   os << indent << "TerminationTransmittance: " << this->TerminationTransmittance << "\n";
   os << indent << "ColorQuadratureNodes: " << this->ColorQuadratureNodes << "\n";
   os << indent << "LastSubSteps: " << this->LastSubSteps << "\n";

@@ -104,6 +104,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Relative refinement tolerance (default 0, off): also accept a sub-step
+   * whose one- and two-piece depths agree to this fraction of its depth.
+   */
+  vtkSetClampMacro(RelativeTolerance, double, 0.0, 1.0);
+  vtkGetMacro(RelativeTolerance, double);
+  ///@}
+
+  ///@{
   /** Stop a ray once its transmittance is below this. Default 1e-7. */
   vtkSetClampMacro(TerminationTransmittance, double, 0.0, 1.0);
   vtkGetMacro(TerminationTransmittance, double);
@@ -139,6 +148,7 @@ protected:
   double MaximumStep = 0.25;
   double MinimumStep = 1.0 / 128.0;
   double Tolerance = 1e-6;
+  double RelativeTolerance = 0.0;
   double TerminationTransmittance = 1e-7;
   int ColorQuadratureNodes = 0;
   long long LastSubSteps = 0;

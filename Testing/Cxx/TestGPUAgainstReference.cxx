@@ -3,7 +3,7 @@
 // Scene: the tooth CT (Data/tooth_ct.nhdr) shrunk by 2 (52 x 47 x 81, kept
 // small for llvmpipe), three fixed ETFs in (value, gradient magnitude) space
 // (dentin, enamel, the pulp/dentin boundary), a perspective camera at an
-// oblique view, 160 x 160 pixels, sample distance 0.5 voxel. The window's
+// oblique view, 96 x 96 pixels, sample distance 0.5 voxel. The window's
 // RGBA (premultiplied over black) is compared with the reference's RGBA:
 // RMSE and the maximum over all pixels and channels are asserted per mode
 // with the bounds in Bounds[] (measured, then a stated margin, see
@@ -33,13 +33,14 @@
 #include "vtkVolumeProperty.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 namespace
 {
-constexpr int ImageSize = 160;
+constexpr int ImageSize = 96;
 constexpr double SampleDistance = 0.5; // voxels (spacing 2 after the shrink)
 
 struct ErrorStatistics
@@ -143,6 +144,11 @@ int main(int argc, char* argv[])
   reference->SetVolumeProperty(property);
   reference->SetVolume(volume);
   reference->SetImageSize(ImageSize, ImageSize);
+  // One-voxel intervals with relative refinement 1e-4 keep the test fast;
+  // against the strict default (1/4 voxel, absolute 1e-6) this changes the
+  // image by RMSE 1e-6, max 3e-4 (ETF_REFERENCE_CONVERGENCE=1 prints it).
+  reference->SetMaximumStep(1.0);
+  reference->SetRelativeTolerance(1e-4);
 
   int failures = 0;
 
@@ -183,9 +189,9 @@ int main(int argc, char* argv[])
     reference->SetTransferFunction(valueOnly);
     reference->Render();
     const ErrorStatistics e = CompareWithReference(ReadWindow(window), reference->GetOutput());
-    // Bounds: measured RMSE ~ see the doc, 1D TF table (1024 entries) and
-    // 8-bit framebuffer included.
-    const bool ok = e.Rmse <= 0.01 && e.Maximum <= 0.08;
+    // Measured RMSE 0.0023, max 0.024-0.027 (1D TF table and 8-bit
+    // framebuffer included); bounds 1.5x.
+    const bool ok = e.Rmse <= 0.0035 && e.Maximum <= 0.04;
     std::printf("stock VTK 1D TF (geometry check): RMSE %.5f max %.5f (mean alpha %.4f) %s\n", e.Rmse,
       e.Maximum, Mean(reference->GetOutput(), 3), ok ? "ok" : "FAIL");
     failures += ok ? 0 : 1;
@@ -194,6 +200,22 @@ int main(int argc, char* argv[])
 
   // 2. Our mapper per integration mode.
   reference->SetTransferFunction(functions);
+  if (std::getenv("ETF_REFERENCE_CONVERGENCE"))
+  {
+    // Optional: the strict reference, to state how far the fast one is.
+    reference->SetRelativeTolerance(0.0);
+    reference->SetMaximumStep(0.25);
+    reference->Render();
+    vtkNew<vtkImageData> strict;
+    strict->DeepCopy(reference->GetOutput());
+    reference->SetMaximumStep(1.0);
+    reference->SetRelativeTolerance(1e-4);
+    reference->Render();
+    vtkNew<vtkFloatArray> fast;
+    fast->DeepCopy(reference->GetOutput()->GetPointData()->GetScalars());
+    const ErrorStatistics d = CompareWithReference(fast, strict);
+    std::printf("fast vs strict reference: RMSE %.3e max %.3e\n", d.Rmse, d.Maximum);
+  }
   reference->Render();
   std::printf("reference mean alpha %.4f, sub-steps %lld\n", Mean(reference->GetOutput(), 3),
     reference->GetLastSubSteps());
@@ -210,11 +232,12 @@ int main(int argc, char* argv[])
     double Rmse;
     double Maximum;
   };
-  // Measured values, with margins, are in Documentation/reference-renderer.md.
+  // Measured (llvmpipe, 96 x 96): analytic and numerical RMSE 0.0026, max
+  // 0.021; point sampled RMSE 0.0027, max 0.051. Bounds: 1.5x.
   const Bound bounds[] = {
-    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.01, 0.1 },
-    { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.01, 0.1 },
-    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.03, 0.3 },
+    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.004, 0.032 },
+    { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.004, 0.032 },
+    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.0041, 0.077 },
   };
   for (const Bound& b : bounds)
   {
