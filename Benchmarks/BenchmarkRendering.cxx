@@ -334,6 +334,9 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     { 0.0625, 1e-8 } };
   settings.pop_back(); // 1/16 voxel costs minutes on 2 cores; 1/8 is the finest kept
   const std::size_t finest = settings.size() - 1;
+  // A 96 x 96 image: the finest setting costs minutes at full size.
+  const int convergenceSize = std::min(96, bench.Opt.ImageSize);
+  bench.Reference->SetImageSize(convergenceSize, convergenceSize);
   std::vector<vtkSmartPointer<vtkImageData>> images;
   std::vector<double> times;
   std::vector<long long> steps;
@@ -344,8 +347,9 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     times.push_back(Now() - start);
     steps.push_back(bench.Reference->GetLastSubSteps());
   }
+  bench.Reference->SetImageSize(bench.Opt.ImageSize, bench.Opt.ImageSize);
   std::printf("\nReference convergence on %s (%d x %d), against max step %.4g voxel:\n",
-    d.Name.c_str(), bench.Opt.ImageSize, bench.Opt.ImageSize, settings[finest].MaximumStep);
+    d.Name.c_str(), convergenceSize, convergenceSize, settings[finest].MaximumStep);
   std::printf("  %-10s %-9s %-12s %-12s %-12s %-9s\n", "max step", "tol", "RMSE", "max", "vs half",
     "time s");
   for (std::size_t i = 0; i + 1 < images.size(); ++i)
