@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -52,9 +53,23 @@ vtkSmartPointer<vtkImageData> MakeVolume(const std::function<int(int, int, int)>
   return image;
 }
 
+// One window (one X connection) for every scene: opening many connections in
+// a row was seen to fail intermittently on a loaded Xvfb.
+vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
 struct Scene
 {
-  vtkNew<vtkRenderWindow> Window;
+  vtkRenderWindow* Window = SharedWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
@@ -63,8 +78,6 @@ struct Scene
 
   Scene(vtkImageData* image, double sampleDistance)
   {
-    this->Window->SetSize(Size, Size);
-    this->Window->SetMultiSamples(0);
     this->Window->AddRenderer(this->Renderer);
     this->Renderer->SetBackground(0, 0, 0);
     this->Mapper->SetInputData(image);
@@ -84,6 +97,8 @@ struct Scene
     camera->SetParallelScale(18.0);
     this->Renderer->ResetCameraClippingRange();
   }
+
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
 
   // Renders and returns RGBA floats, bottom row first.
   std::vector<float> Render()
@@ -355,6 +370,12 @@ void TestBadStates()
       vtkEllipsoidalGaussianVolumeMapper::GetMaximumNumberOfFunctions(),
     "too many ETFs: the first 16 are rendered");
   Check(AllFinite(many), "too many ETFs: pixels finite");
+  std::ostringstream printed;
+  scene.Mapper->Print(printed);
+  Check(printed.str().find("IntegrationMode: Analytic") != std::string::npos &&
+      printed.str().find("NumberOfVolumeUploads: 1") != std::string::npos &&
+      printed.str().find("WarnedTooManyFunctions: 1") != std::string::npos,
+    "PrintSelf reports mode, counters and warnings");
 }
 } // namespace
 
@@ -365,10 +386,12 @@ int TestEllipsoidalGaussianVolumeMapper(int, char*[])
   {
     auto start = std::chrono::steady_clock::now();
     test();
+    std::fflush(stdout);
     std::printf("(%.1f s)\n",
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::printf("%d failure(s)\n", Failures);
+  std::fflush(stdout);
   return Failures == 0 ? 0 : 1;
 }
 
