@@ -1,18 +1,36 @@
 // etf-explore: the main job. Reads a volume, builds the (value, gradient
 // magnitude) histogram, fits the mixture by greedy EM, prints the components
 // and writes <prefix>-histogram.png (the histogram with each ETF's one- and
-// two-sigma ellipses in its colour) and <prefix>-etf.json (the ETF set).
+// two-sigma ellipses in its colour), <prefix>-etf.json (the ETF set) and
+// <prefix>-render.png (the volume rendered with the ETFs, beside the
+// histogram). With a display it then opens an interactive window; without
+// one it renders through EGL, with no X server.
 #include "etfHistogramPlot.h"
+
+#include "vtkCamera.h"
+#include "vtkEGLHeadlessRenderWindow.h"
+#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "vtkImageAppend.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkGMMHistogramFilter.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iomanip>
@@ -29,12 +47,18 @@ struct Options
   int FixedComponents = 0; // 0: the data chooses k
   int Seed = 1;
   int PlotSize = 512;
+  bool Render = true;
+  bool Window = true;
+  bool KeepBackground = false;
+  double SampleDistance = 0.5;
 };
 
 void PrintUsage()
 {
   std::cerr << "usage: etf-explore VOLUME.nhdr [--output PREFIX] [--max-components K]\n"
-               "                   [--components K] [--seed S] [--plot-size PIXELS]\n";
+               "                   [--components K] [--seed S] [--plot-size PIXELS]\n"
+               "                   [--sample-distance VOXELS] [--keep-background]\n"
+               "                   [--no-render] [--no-window]\n";
 }
 
 bool ParseOptions(int argc, char* argv[], Options& options)
@@ -53,12 +77,118 @@ bool ParseOptions(int argc, char* argv[], Options& options)
       options.Seed = std::atoi(argv[++i]);
     else if (arg == "--plot-size" && hasValue)
       options.PlotSize = std::atoi(argv[++i]);
+    else if (arg == "--sample-distance" && hasValue)
+      options.SampleDistance = std::atof(argv[++i]);
+    else if (arg == "--keep-background")
+      options.KeepBackground = true;
+    else if (arg == "--no-render")
+      options.Render = false;
+    else if (arg == "--no-window")
+      options.Window = false;
     else if (!arg.empty() && arg[0] != '-' && options.Input.empty())
       options.Input = arg;
     else
       return false;
   }
-  return !options.Input.empty() && options.MaximumComponents > 0 && options.PlotSize > 15;
+  return !options.Input.empty() && options.MaximumComponents > 0 && options.PlotSize > 15 &&
+    options.SampleDistance > 0.0;
+}
+
+// ETFs of the background (air in CT, or the medium around a specimen): those
+// whose mean lies within a tenth of the feature ranges of the histogram's mode,
+// the most frequent (value, gradient magnitude), at no higher gradient. Drawn
+// at their mixture weight they fill the volume's box with fog, so the main job
+// hides them (an undoable edit) unless asked not to.
+void HideBackground(vtkEllipsoidalGaussianTransferFunction* functions, vtkImageData* histogram)
+{
+  vtkDataArray* counts = histogram->GetPointData()->GetScalars();
+  vtkIdType modeBin = 0;
+  for (vtkIdType b = 1; b < counts->GetNumberOfTuples(); ++b)
+  {
+    modeBin = counts->GetComponent(b, 0) > counts->GetComponent(modeBin, 0) ? b : modeBin;
+  }
+  double mode[3], bounds[6];
+  histogram->GetPoint(modeBin, mode);
+  histogram->GetBounds(bounds);
+  const double tolerance[2] = { 0.1 * (bounds[1] - bounds[0]), 0.1 * (bounds[3] - bounds[2]) };
+  for (int e = 0; e < functions->GetNumberOfFunctions(); ++e)
+  {
+    double center[2];
+    functions->GetCenter(e, center);
+    if (std::abs(center[0] - mode[0]) < tolerance[0] && center[1] < mode[1] + tolerance[1])
+    {
+      functions->SetVisibility(e, false);
+      std::cout << "hiding ETF " << e << " (background near the histogram's mode at value "
+                << mode[0] << ")\n";
+    }
+  }
+}
+
+bool HaveDisplay()
+{
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+// Renders the volume with the ETFs; returns the image (RGB), or null.
+vtkSmartPointer<vtkImageData> RenderVolume(vtkAlgorithmOutput* volumePort,
+  vtkEllipsoidalGaussianTransferFunction* functions, const Options& options, int size)
+{
+  vtkSmartPointer<vtkRenderWindow> window;
+  const bool onScreen = HaveDisplay();
+  if (onScreen)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+  }
+  else
+  {
+    window = vtkSmartPointer<vtkEGLHeadlessRenderWindow>::New();
+  }
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
+  window->SetWindowName("etf-explore");
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  mapper->SetInputConnection(volumePort);
+  mapper->SetTransferFunction(functions);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(options.SampleDistance);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(1.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30.0);
+  renderer->GetActiveCamera()->Elevation(20.0);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Zoom(1.3);
+  window->Render();
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+
+  if (onScreen && options.Window)
+  {
+    std::cout << "interactive window open: rotate with the mouse, press q to quit\n";
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    interactor->SetInteractorStyle(style);
+    interactor->SetRenderWindow(window);
+    interactor->Initialize();
+    interactor->Start();
+  }
+  return image;
 }
 
 void PrintComponents(vtkTable* table)
@@ -126,5 +256,31 @@ int main(int argc, char* argv[])
     return 1;
   }
   std::cout << "wrote " << plotName << " and " << jsonName << "\n";
+  if (!options.Render)
+  {
+    return 0;
+  }
+
+  if (!options.KeepBackground)
+  {
+    HideBackground(functions, fitter->GetOutput(0));
+  }
+  auto rendering = RenderVolume(reader->GetOutputPort(), functions, options, options.PlotSize);
+  if (!rendering)
+  {
+    std::cerr << "etf-explore: rendering failed\n";
+    return 1;
+  }
+  // The histogram again, now without the hidden ETFs, beside the rendering.
+  plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
+  vtkNew<vtkImageAppend> sideBySide;
+  sideBySide->SetAppendAxis(0);
+  sideBySide->AddInputData(rendering);
+  sideBySide->AddInputData(plot);
+  const std::string renderName = options.OutputPrefix + "-render.png";
+  writer->SetFileName(renderName.c_str());
+  writer->SetInputConnection(sideBySide->GetOutputPort());
+  writer->Write();
+  std::cout << "wrote " << renderName << "\n";
   return 0;
 }

@@ -14,3 +14,10 @@ if (ETF_WRAP_PYTHON)
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndImport.cmake")
   set_tests_properties(Install.PythonImport PROPERTIES LABELS "python")
 endif ()
+
+# The README's main job, end to end (renders: needs a display or EGL).
+add_test(NAME Apps.MainJob
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:etf-explore>
+    -DINPUT=${ETF_DATA_DIR}/engine_ct.nhdr -DPREFIX=${ETF_TEST_OUTPUT_DIR}/mainjob-engine
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Apps/RunMainJob.cmake")
+set_tests_properties(Apps.MainJob PROPERTIES LABELS "apps")
