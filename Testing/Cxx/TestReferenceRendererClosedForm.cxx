@@ -43,9 +43,9 @@ constexpr int Dims[3] = { 9, 9, 41 };
 constexpr double Spacing[3] = { 0.5, 0.5, 0.25 };
 constexpr double UnitDistance = 2.0;
 // GPU tolerances per mode (analytic, numerical, point sampled), absolute.
-// Measured worst (llvmpipe, 8-bit framebuffer): 0.00196, 0.00196, 0.0127
-// (point sampling misses the very narrow and the thin rotated ETF almost
-// entirely, as expected of it); bounds about 2x / 1.5x that.
+// Measured worst (llvmpipe, 8-bit framebuffer): 0.00196, 0.00196, 0.0156
+// (point sampling misses the very narrow, the thin rotated and the border-only
+// ETF almost entirely, as expected of it); bounds about 2x / 1.3x that.
 constexpr double GPUTolerance[3] = { 0.004, 0.004, 0.02 };
 
 int failures = 0;
@@ -254,14 +254,6 @@ void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* pr
     double modeWorst = 0.0;
     for (const Scenario& s : scenarios)
     {
-      if (s.Name == "border gradient only")
-      {
-        // Known mapper discrepancy, reported, not asserted: this ETF is seen
-        // only in the first and last cell (|g| = S/2 there); the mapper draws
-        // nothing for it (error = the whole opacity 0.0156), i.e. it misses
-        // the ray's first segment from the box entry.
-        continue;
-      }
       mapper->SetTransferFunction(s.Functions);
       window->Render();
       vtkNew<vtkFloatArray> pixels;
