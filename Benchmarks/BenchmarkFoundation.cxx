@@ -75,32 +75,6 @@ struct Row
   std::string ReferenceName;
 };
 
-// Histogram bins as EM samples: bin centres weighted by counts, non-empty only.
-etf::WeightedSamples SamplesFromHistogram(vtkImageData* histogram, Eigen::VectorXd& widths)
-{
-  int dims[3];
-  double origin[3], spacing[3];
-  histogram->GetDimensions(dims);
-  histogram->GetOrigin(origin);
-  histogram->GetSpacing(spacing);
-  widths = Eigen::Vector2d(spacing[0], spacing[1]);
-  vtkDataArray* counts = histogram->GetPointData()->GetScalars();
-  etf::WeightedSamples samples;
-  samples.Dimension = 2;
-  for (int j = 0; j < dims[1]; ++j)
-  {
-    for (int i = 0; i < dims[0]; ++i)
-    {
-      const double c = counts->GetComponent(i + static_cast<vtkIdType>(dims[0]) * j, 0);
-      if (c > 0)
-      {
-        const double x[2] = { origin[0] + i * spacing[0], origin[1] + j * spacing[1] };
-        samples.Add(x, c);
-      }
-    }
-  }
-  return samples;
-}
 
 void WriteFeaturesNpy(const std::string& path, vtkImageData* image)
 {
@@ -166,6 +140,11 @@ int main(int argc, char* argv[])
   reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
   reader->Update();
   vtkImageData* engine = reader->GetOutput();
+  if (engine->GetNumberOfPoints() == 0 || !engine->GetPointData()->GetScalars())
+  {
+    std::cerr << "could not read " << dataDir << "/engine_ct.nhdr\n";
+    return 1;
+  }
   std::cout << "Engine: " << engine->GetNumberOfPoints() << " voxels, SMP backend "
             << vtkSMPTools::GetBackend() << ", " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads\n";
 
@@ -244,8 +223,11 @@ int main(int argc, char* argv[])
             << filter->GetNumberOfNonEmptyBins() << "\n";
 
   // (b) Greedy EM on the histogram.
-  Eigen::VectorXd widths;
-  const etf::WeightedSamples samples = SamplesFromHistogram(filter->GetOutput(), widths);
+  // Exactly the samples the filter fits (bin centroids weighted by counts).
+  const etf::WeightedSamples samples = filter->GetHistogramSamples();
+  double binWidths[2];
+  filter->GetBinWidths(binWidths);
+  const Eigen::VectorXd widths = Eigen::Vector2d(binWidths[0], binWidths[1]);
   etf::GreedySettings settings;
   settings.Criterion = etf::ComponentCountCriterion::Fixed;
   settings.Seed = 1;

@@ -912,3 +912,16 @@ void vtkGMMHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
     this->TransferFunction->PrintSelf(os, indent.GetNextIndent());
   }
 }
+
+//------------------------------------------------------------------------------
+const etf::WeightedSamples& vtkGMMHistogramFilter::GetHistogramSamples() const
+{
+  return this->Impl->Samples;
+}
+
+//------------------------------------------------------------------------------
+void vtkGMMHistogramFilter::GetBinWidths(double widths[2]) const
+{
+  widths[0] = this->Impl->BinWidths[0];
+  widths[1] = this->Impl->BinWidths[1];
+}

@@ -44,6 +44,10 @@
 
 class vtkEllipsoidalGaussianTransferFunction;
 class vtkTable;
+namespace etf
+{
+struct WeightedSamples;
+}
 
 class VTKETFFILTERS_EXPORT vtkGMMHistogramFilter : public vtkImageAlgorithm
 {
@@ -167,6 +171,16 @@ public:
   /** Mean log-likelihood per unit weight of the fitted mixture on the bins. */
   vtkGetMacro(MeanLogLikelihood, double);
   ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * The samples the mixture is fitted to (one per non-empty bin: its voxels'
+   * feature centroid, weighted by its count) and their bin widths, from the
+   * last execution; for benchmarks and for fitting outside the pipeline.
+   */
+  const etf::WeightedSamples& GetHistogramSamples() const;
+  void GetBinWidths(double widths[2]) const;
+#endif
 
 protected:
   vtkGMMHistogramFilter();
