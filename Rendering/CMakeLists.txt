@@ -7,6 +7,7 @@ set(classes
 set(shader_files
   shaders/etfSegmentIntegral.glsl
   shaders/etfShadingDec.glsl
+  shaders/etfShadingExit.glsl
   shaders/etfShadingInit.glsl
   shaders/etfShadingImpl.glsl
   shaders/etfTerminationDec.glsl)

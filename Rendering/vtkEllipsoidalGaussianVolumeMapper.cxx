@@ -21,6 +21,7 @@
 
 #include "etfSegmentIntegral.h"
 #include "etfShadingDec.h"
+#include "etfShadingExit.h"
 #include "etfShadingImpl.h"
 #include "etfShadingInit.h"
 #include "etfTerminationDec.h"
@@ -329,12 +330,16 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
     shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Dec", true);
     shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Init", true);
     shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Impl", true);
+    shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Exit", true);
     shaderProperty->ClearFragmentShaderReplacement("//VTK::Termination::Dec", true);
     shaderProperty->AddFragmentShaderReplacement("//VTK::Shading::Dec", true, declarations, false);
     shaderProperty->AddFragmentShaderReplacement(
       "//VTK::Shading::Init", true, std::string(etfShadingInit) + "\n//VTK::Shading::Init\n", false);
     shaderProperty->AddFragmentShaderReplacement(
       "//VTK::Shading::Impl", true, std::string(etfShadingImpl), false);
+    // After the loop: the partial segment from the last sample to the exit.
+    shaderProperty->AddFragmentShaderReplacement(
+      "//VTK::Shading::Exit", true, std::string(etfShadingExit), false);
     shaderProperty->AddFragmentShaderReplacement(
       "//VTK::Termination::Dec", true, std::string(etfTerminationDec), false);
     impl.LastShaderCode = declarations;

@@ -13,6 +13,28 @@ vec2 etf_previousFeature;
 bool etf_hasPrevious;
 float etf_segmentLength; // world length of one ray step
 float etf_logSegmentLength;
+#ifdef ETF_SKIPPING
+float etf_blockStepsLeft; // whole steps left inside the current active block
+#endif
+
+// Steps (fractional) from p along g_dirStep to the exit of the texture box
+// [in_texMin, in_texMax]; 1e30 for a zero direction.
+float etf_stepsToBoxExit(vec3 p)
+{
+  float steps = 1e30;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (g_dirStep[i] > 0.0)
+    {
+      steps = min(steps, (in_texMax[0][i] - p[i]) / g_dirStep[i]);
+    }
+    else if (g_dirStep[i] < 0.0)
+    {
+      steps = min(steps, (in_texMin[0][i] - p[i]) / g_dirStep[i]);
+    }
+  }
+  return steps;
+}
 
 // Texture value to data units (the texture keeps GL's normalisation).
 float etf_fetchComponent0(vec3 p)

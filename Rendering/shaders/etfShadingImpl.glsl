@@ -14,20 +14,31 @@
       etf_hasPrevious = true;
 #endif
 #ifdef ETF_SKIPPING
-      ivec3 etf_block = etf_blockOf(g_dataPos);
-      if (!etf_blockActive(etf_block))
+      // The block flag is read only when the sample enters a new block (a
+      // uniform array lookup per sample costs more than it saves on llvmpipe):
+      // inside an active block the remaining whole steps are counted down.
+      etf_blockStepsLeft -= 1.0;
+      if (etf_blockStepsLeft < 0.0)
       {
-        // Leap to the last sample inside this inactive block; the segments
-        // jumped over lie inside it and carry less than the skipping bound.
-        float etf_leap = min(etf_stepsInsideBlock(g_dataPos, etf_block),
-          max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
-        if (etf_leap >= 1.0)
+        ivec3 etf_block = etf_blockOf(g_dataPos);
+        float etf_steps = etf_stepsInsideBlock(g_dataPos, etf_block);
+        if (etf_blockActive(etf_block))
         {
-          g_dataPos += etf_leap * g_dirStep;
-          g_currentT += etf_leap;
+          etf_blockStepsLeft = etf_steps;
+        }
+        else
+        {
+          // Leap to the last sample inside this inactive block; the segments
+          // jumped over lie inside it and carry less than the skipping bound.
+          float etf_leap = min(etf_steps, max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
+          if (etf_leap >= 1.0)
+          {
+            g_dataPos += etf_leap * g_dirStep;
+            g_currentT += etf_leap;
 #if ETF_MODE != 2
-          etf_previousFeature = etf_features(g_dataPos);
+            etf_previousFeature = etf_features(g_dataPos);
 #endif
+          }
         }
       }
 #endif
@@ -35,4 +46,7 @@
     else
     {
       etf_hasPrevious = false;
+#ifdef ETF_SKIPPING
+      etf_blockStepsLeft = -1.0;
+#endif
     }

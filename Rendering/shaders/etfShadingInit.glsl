@@ -8,3 +8,6 @@
   // (as point sampling's D-weighted samples do) instead of losing one step.
   etf_previousFeature = etf_features(clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]));
   etf_hasPrevious = true;
+#ifdef ETF_SKIPPING
+  etf_blockStepsLeft = -1.0;
+#endif

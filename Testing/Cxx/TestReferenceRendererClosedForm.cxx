@@ -47,8 +47,9 @@ constexpr double UnitDistance = 2.0;
 // Measured worst (llvmpipe, 8-bit framebuffer): 0.00196, 0.00196, 0.0275
 // (point sampling misses the very narrow, the thin rotated and the entry-only
 // ETF, and overshoots the exit-only one; as expected of it); bounds ~2x / 1.3x.
-// ETF_SD=<voxels> overrides the GPU sample distance (diagnosis: at 0.37 the
-// exit-only scene shows the dropped partial last segment, 0.0038).
+// ETF_SD=<voxels> overrides the GPU sample distance of the eight scenes
+// (diagnosis). The exit-cell scene always runs at 0.37 voxel, a distance that
+// does not divide the ray: it checks the partial last segment.
 constexpr double GPUTolerance[3] = { 0.004, 0.004, 0.035 };
 
 int failures = 0;
@@ -134,6 +135,48 @@ double ClosedFormOpticalDepth(vtkEllipsoidalGaussianTransferFunction* functions)
     for (int piece = 0; piece < 3; ++piece)
     {
       depth += tau * SegmentClosedForm(w, mu, knots[piece], knots[piece + 1], lengths[piece]);
+    }
+  }
+  return depth;
+}
+
+// Features at height z on every ray (the three linear pieces).
+void FeaturesAt(double z, double x[2])
+{
+  const double h = Spacing[2];
+  const double zTop = (Dims[2] - 1) * h;
+  x[0] = V0 + S * z;
+  const double border = std::min(z, zTop - z);
+  x[1] = border < h ? S / 2 + (S / 2) * std::max(border, 0.0) / h : S;
+}
+
+// POINT_SAMPLED's own sum (the render model's formula, computed here): samples
+// at z = zTop - k D, k = 1, 2, ... inside the box, each weighted D, and the
+// partial last segment weighted by its length at the exit point (z = 0).
+double PointSampledOpticalDepth(vtkEllipsoidalGaussianTransferFunction* functions, double d)
+{
+  const double zTop = (Dims[2] - 1) * Spacing[2];
+  std::vector<std::pair<double, double>> samples; // (z, weight)
+  int k = 1;
+  for (; zTop - k * d > 1e-9; ++k)
+  {
+    samples.emplace_back(zTop - k * d, d);
+  }
+  samples.emplace_back(0.0, zTop - (k - 1) * d);
+  double depth = 0.0;
+  for (int j = 0; j < functions->GetNumberOfFunctions(); ++j)
+  {
+    double w[4], mu[2];
+    functions->GetWhitening(j, w);
+    functions->GetCenter(j, mu);
+    const double tau = -std::log1p(-std::min(functions->GetPeakOpacity(j), 1.0 - 1e-6)) / UnitDistance;
+    for (const auto& sample : samples)
+    {
+      double x[2];
+      FeaturesAt(sample.first, x);
+      const double dx[2] = { x[0] - mu[0], x[1] - mu[1] };
+      const double z0 = w[0] * dx[0] + w[1] * dx[1], z1 = w[2] * dx[0] + w[3] * dx[1];
+      depth += tau * sample.second * std::exp(-0.5 * (z0 * z0 + z1 * z1));
     }
   }
   return depth;
@@ -225,7 +268,7 @@ bool CheckPixels(const Scenario& s, vtkDataArray* rgba, double depth, double tol
 // closed form. Tolerances (absolute, RGBA in [0, 1]) are the measured worst
 // errors with a margin; see Documentation/reference-renderer.md.
 void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* property,
-  const std::vector<Scenario>& scenarios)
+  const std::vector<Scenario>& scenarios, double sampleDistanceVoxels, bool pointAgainstSum)
 {
   vtkNew<vtkRenderWindow> window;
   window->SetSize(24, 20);
@@ -237,7 +280,9 @@ void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* pr
   vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
   mapper->SetInputData(volumeData);
   mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance((std::getenv("ETF_SD") ? std::atof(std::getenv("ETF_SD")) : 0.5) * Spacing[2]);
+  mapper->SetSampleDistance(sampleDistanceVoxels * Spacing[2]);
+  std::printf("GPU at sample distance %.3g voxel (%.4g world)\n", sampleDistanceVoxels,
+    sampleDistanceVoxels * Spacing[2]);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);
@@ -248,9 +293,14 @@ void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* pr
     const char* Name;
     double Tolerance;
   };
+  // Point sampling is checked against its own sum where asked (the exit-cell
+  // scene, an ETF narrower than a step), with the segment modes' tolerance
+  // (measured 0.0020; 0.033 without the partial last segment), against the
+  // integral otherwise.
   const Mode modes[] = { { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", GPUTolerance[0] },
     { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", GPUTolerance[1] },
-    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point", GPUTolerance[2] } };
+    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point",
+      pointAgainstSum ? GPUTolerance[0] : GPUTolerance[2] } };
   for (const Mode& m : modes)
   {
     mapper->SetIntegrationMode(m.Id);
@@ -262,7 +312,10 @@ void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* pr
       vtkNew<vtkFloatArray> pixels;
       window->GetRGBAPixelData(0, 0, 23, 19, 0, pixels);
       double worst = 0.0;
-      if (!CheckPixels(s, pixels, ClosedFormOpticalDepth(s.Functions), m.Tolerance, m.Name, &worst))
+      const double depth = (m.Id == vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED && pointAgainstSum)
+        ? PointSampledOpticalDepth(s.Functions, sampleDistanceVoxels * Spacing[2])
+        : ClosedFormOpticalDepth(s.Functions);
+      if (!CheckPixels(s, pixels, depth, m.Tolerance, m.Name, &worst))
       {
         ++failures;
       }
@@ -314,7 +367,29 @@ int main(int, char*[])
     CheckImage(s, reference->GetOutput(), ClosedFormOpticalDepth(s.Functions), 1e-9, "CPU");
   }
 
-  CheckGPU(volume, camera, property, scenarios);
+  const char* sd = std::getenv("ETF_SD");
+  CheckGPU(volume, camera, property, scenarios, sd ? std::atof(sd) : 0.5, false);
+
+  // The partial last segment. At 0.37 voxel the 10-unit ray holds 108.1
+  // steps: the last sample lies 0.108 step (0.01 units) before the exit. An
+  // opaque ETF centred on the exit features (v = V0, |g| = S/2) is seen only
+  // in the exit cell, and about half of its optical depth lies in that last
+  // 0.01: a mapper that stops at the last sample loses it (measured without
+  // it: analytic and numerical 0.0425, point vs its own sum 0.033; with it
+  // 0.0017 and 0.0020).
+  std::vector<Scenario> exitCell;
+  exitCell.push_back(MakeScenario("exit cell only, sd 0.37", { { V0, S / 2, 1.0, 1.0, 0, 1.0, 0.2, 0.9, 0.6 } }));
+  for (const Scenario& s : exitCell)
+  {
+    reference->SetTransferFunction(s.Functions);
+    if (!reference->Render())
+    {
+      std::printf("reference render failed for %s\n", s.Name.c_str());
+      return EXIT_FAILURE;
+    }
+    CheckImage(s, reference->GetOutput(), ClosedFormOpticalDepth(s.Functions), 1e-9, "CPU");
+  }
+  CheckGPU(volume, camera, property, exitCell, 0.37, true);
 
   // The renderer must report bad input, not crash.
   // (Its error message is silenced: CTest fails on "ERROR:".)
