@@ -10,41 +10,7 @@ namespace etf
 
 namespace
 {
-constexpr int MaximumQuadratureNodes = 16;
 constexpr int MaximumRefinementDepth = 24;
-
-// Gauss-Legendre nodes on [0,1] and weights summing to 1, by Newton's method
-// on the Legendre polynomial (double precision for n <= 16).
-void GaussLegendreOnUnitInterval(int n, double* nodes, double* weights)
-{
-  const double pi = 3.14159265358979323846;
-  for (int i = 0; i < n; ++i)
-  {
-    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double derivative = 1.0;
-    for (int iteration = 0; iteration < 100; ++iteration)
-    {
-      double p0 = 1.0;
-      double p1 = x;
-      for (int k = 2; k <= n; ++k)
-      {
-        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      // p1 = P_n(x), p0 = P_{n-1}(x) (n >= 2).
-      derivative = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / derivative;
-      x -= dx;
-      if (std::fabs(dx) < 1e-16)
-      {
-        break;
-      }
-    }
-    nodes[i] = 0.5 * (1.0 - x);
-    weights[i] = 1.0 / ((1.0 - x * x) * derivative * derivative);
-  }
-}
 
 void Whiten(const ReferenceFunction& f, const double x[2], double z[2])
 {
@@ -142,11 +108,11 @@ double ReferenceIntegrator::SegmentColor(const double frontFeatures[2],
 
   // Emission weights w_j with sum_j w_j = opacity exactly.
   std::copy(depths, depths + count, weights);
-  const int nodes = std::min(this->ColorQuadratureNodes, MaximumQuadratureNodes);
+  const int nodes = this->ColorRule.Size();
   if (nodes >= 2 && count > 1)
   {
-    double s[MaximumQuadratureNodes], g[MaximumQuadratureNodes];
-    GaussLegendreOnUnitInterval(nodes, s, g);
+    const double* s = this->ColorRule.Nodes.data();
+    const double* g = this->ColorRule.Weights.data();
     std::fill(weights, weights + count, 0.0);
     for (int q = 0; q < nodes; ++q)
     {

@@ -17,6 +17,9 @@
 #ifndef etf_ReferenceIntegrator_h
 #define etf_ReferenceIntegrator_h
 
+#include "GaussLegendre.h"
+
+#include <algorithm>
 #include <vector>
 
 namespace etf
@@ -80,7 +83,11 @@ public:
   /// 0: integral-weighted mean colour per sub-step (fast; the GPU's formula
   /// taken at a tiny step). n in 2..16: n-point Gauss-Legendre quadrature of
   /// the colour integral with the exact transmittance inside the sub-step.
-  void SetColorQuadratureNodes(int nodes) { this->ColorQuadratureNodes = nodes; }
+  void SetColorQuadratureNodes(int nodes)
+  {
+    this->ColorQuadratureNodes = std::min(std::max(nodes, 0), 16);
+    this->ColorRule = GaussLegendreRule(this->ColorQuadratureNodes >= 2 ? this->ColorQuadratureNodes : 0);
+  }
   int GetColorQuadratureNodes() const { return this->ColorQuadratureNodes; }
 
   /// Integrate along origin + t direction for t in [tBegin, tEnd]; the
@@ -129,6 +136,7 @@ private:
   double RelativeTolerance = 0.0;
   double TerminationTransmittance = 1e-7;
   int ColorQuadratureNodes = 0;
+  GaussLegendreRule ColorRule; // the rule for ColorQuadratureNodes, made once
 };
 
 } // namespace etf

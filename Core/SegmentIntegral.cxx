@@ -1,5 +1,7 @@
 #include "SegmentIntegral.h"
 
+#include "GaussLegendre.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -44,7 +46,7 @@ double ScaledErfcNonNegative(double x)
   return 1.0 / (std::sqrt(Pi) * x); // the next term is relatively 1/(2x^2) < 1e-16
 }
 
-// Gauss-Legendre nodes and weights on [0,1] by Newton's method on P_n.
+// Gauss-Legendre nodes and weights on [0,1] in the working precision.
 template <typename Real, int N>
 struct GaussLegendre
 {
@@ -52,29 +54,11 @@ struct GaussLegendre
   std::array<Real, N> Weights;
   GaussLegendre()
   {
+    const GaussLegendreRule rule(N);
     for (int i = 0; i < N; ++i)
     {
-      double x = std::cos(Pi * (i + 0.75) / (N + 0.5));
-      double derivative = 1.0;
-      for (int iteration = 0; iteration < 100; ++iteration)
-      {
-        double p0 = 1.0, p1 = x;
-        for (int k = 2; k <= N; ++k)
-        {
-          const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        derivative = N * (x * p1 - p0) / (x * x - 1.0);
-        const double step = p1 / derivative;
-        x -= step;
-        if (std::fabs(step) < 1e-17)
-        {
-          break;
-        }
-      }
-      this->Nodes[i] = static_cast<Real>(0.5 * (1.0 - x));
-      this->Weights[i] = static_cast<Real>(1.0 / ((1.0 - x * x) * derivative * derivative));
+      this->Nodes[i] = static_cast<Real>(rule.Nodes[i]);
+      this->Weights[i] = static_cast<Real>(rule.Weights[i]);
     }
   }
 };

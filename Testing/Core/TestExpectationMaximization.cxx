@@ -14,6 +14,8 @@
 
 namespace
 {
+using etf_test::SameBits;
+
 
 etf::GaussianComponent MakeComponent(double weight, const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov)
 {
@@ -149,30 +151,6 @@ void CheckRecovery(const etf::GaussianMixture& truth, const etf::GaussianMixture
     }
     ETF_CHECK_NEAR(a.Weight, b.Weight, weightTolerance);
   }
-}
-
-bool SameBits(const etf::GaussianComponent& a, const etf::GaussianComponent& b)
-{
-  return a.Mean.size() == b.Mean.size() && a.Covariance.size() == b.Covariance.size() &&
-    std::memcmp(&a.Weight, &b.Weight, sizeof(double)) == 0 &&
-    std::memcmp(a.Mean.data(), b.Mean.data(), sizeof(double) * a.Mean.size()) == 0 &&
-    std::memcmp(a.Covariance.data(), b.Covariance.data(), sizeof(double) * a.Covariance.size()) == 0;
-}
-
-bool SameBits(const etf::GaussianMixture& a, const etf::GaussianMixture& b)
-{
-  if (a.Size() != b.Size())
-  {
-    return false;
-  }
-  for (std::size_t j = 0; j < a.Size(); ++j)
-  {
-    if (!SameBits(a[j], b[j]))
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 etf::GaussianMixture TwoComponentTruth()

@@ -14,6 +14,8 @@
 
 namespace
 {
+using etf_test::SameBits;
+
 
 etf::GaussianComponent MakeComponent(double weight, const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov)
 {
@@ -111,30 +113,6 @@ void CheckClustersFound(const etf::GaussianMixture& truth, const etf::GaussianMi
       used[best] = true;
     }
   }
-}
-
-bool SameBits(const etf::GaussianComponent& a, const etf::GaussianComponent& b)
-{
-  return a.Mean.size() == b.Mean.size() && a.Covariance.size() == b.Covariance.size() &&
-    std::memcmp(&a.Weight, &b.Weight, sizeof(double)) == 0 &&
-    std::memcmp(a.Mean.data(), b.Mean.data(), sizeof(double) * a.Mean.size()) == 0 &&
-    std::memcmp(a.Covariance.data(), b.Covariance.data(), sizeof(double) * a.Covariance.size()) == 0;
-}
-
-bool SameBits(const etf::GaussianMixture& a, const etf::GaussianMixture& b)
-{
-  if (a.Size() != b.Size())
-  {
-    return false;
-  }
-  for (std::size_t j = 0; j < a.Size(); ++j)
-  {
-    if (!SameBits(a[j], b[j]))
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 /// Finite parameters, positive definite covariances, weights summing to 1.

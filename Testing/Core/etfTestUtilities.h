@@ -3,11 +3,40 @@
 #ifndef etfTestUtilities_h
 #define etfTestUtilities_h
 
+#include "GaussianMixture.h"
+
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 namespace etf_test
 {
+/// Bitwise equality of components and mixtures (locked components must not
+/// change by a single bit).
+inline bool SameBits(const etf::GaussianComponent& a, const etf::GaussianComponent& b)
+{
+  return a.Mean.size() == b.Mean.size() && a.Covariance.size() == b.Covariance.size() &&
+    std::memcmp(&a.Weight, &b.Weight, sizeof(double)) == 0 &&
+    std::memcmp(a.Mean.data(), b.Mean.data(), sizeof(double) * a.Mean.size()) == 0 &&
+    std::memcmp(a.Covariance.data(), b.Covariance.data(), sizeof(double) * a.Covariance.size()) == 0;
+}
+
+inline bool SameBits(const etf::GaussianMixture& a, const etf::GaussianMixture& b)
+{
+  if (a.Size() != b.Size())
+  {
+    return false;
+  }
+  for (std::size_t j = 0; j < a.Size(); ++j)
+  {
+    if (!SameBits(a[j], b[j]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 inline int& FailureCount()
 {
   static int failures = 0;
