@@ -7,6 +7,7 @@
 // the frame right after an ETF edit vs an ordinary frame.
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
+//                      [--skipping-only]
 //
 // Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
 // rendering_k.csv, rendering_skipping.csv, rendering_edit.csv into the output
@@ -55,6 +56,7 @@ struct Options
   int ImageSize = 256;
   int Views = 8;
   bool Quick = false;
+  bool SkippingOnly = false; // only the skipping rows (quick before/after checks)
 };
 
 struct Errors
@@ -487,14 +489,43 @@ void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
   bench.Mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ANALYTIC);
   bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
   double t[2];
+  vtkSmartPointer<vtkFloatArray> image[2];
   for (int on = 0; on < 2; ++on)
   {
     bench.Mapper->SetEmptySpaceSkipping(on != 0);
     t[on] = MedianOrbit(bench);
+    // The same view for both, to check that skipping keeps the image.
+    bench.View(0);
+    bench.Window->Render();
+    image[on] = bench.Pixels();
   }
-  std::printf("\n%s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of blocks active)\n",
-    d.Name.c_str(), t[0], t[1], t[1] > 0 ? t[0] / t[1] : 0.0, bench.Mapper->GetNumberOfActiveBlocks());
-  csv << d.Name << "," << t[0] << "," << t[1] << "\n";
+  double difference = 0.0;
+  for (vtkIdType i = 0; i < image[0]->GetNumberOfValues(); ++i)
+  {
+    difference = std::max(difference,
+      static_cast<double>(std::fabs(image[0]->GetValue(i) - image[1]->GetValue(i))));
+  }
+  int counts[3];
+  bench.Mapper->GetBlockCounts(counts);
+  std::printf("\n%s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of %d blocks "
+              "active, max |on - off| %.4f)\n",
+    d.Name.c_str(), t[0], t[1], t[1] > 0 ? t[0] / t[1] : 0.0,
+    bench.Mapper->GetNumberOfActiveBlocks(), counts[0] * counts[1] * counts[2], difference);
+  csv << d.Name << "," << t[0] << "," << t[1] << "," << difference << "\n";
+}
+
+// Skipping on both datasets, and on the Engine with all 3 automatic ETFs
+// visible (the air ones included).
+void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstream& csv)
+{
+  for (const Dataset& d : datasets)
+  {
+    Skipping(bench, d, csv);
+  }
+  Dataset withAir = datasets[0];
+  withAir.Name = "engine-air-visible";
+  withAir.Functions = AutomaticFunctions(withAir.Image, 3);
+  Skipping(bench, withAir, csv);
 }
 
 void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
@@ -548,6 +579,10 @@ int main(int argc, char* argv[])
     {
       options.Views = std::max(2, std::atoi(argv[++i]));
     }
+    else if (arg == "--skipping-only")
+    {
+      options.SkippingOnly = true;
+    }
     else if (arg == "--quick")
     {
       options.Quick = true;
@@ -585,6 +620,14 @@ int main(int argc, char* argv[])
 
   Bench bench(options);
   const std::string out = options.OutputDirectory + "/";
+  const std::string skippingHeader = "dataset,skipping_off_s,skipping_on_s,max_abs_difference\n";
+  if (options.SkippingOnly)
+  {
+    std::ofstream skipping(out + "rendering_skipping.csv");
+    skipping << skippingHeader;
+    SkippingRows(bench, datasets, skipping);
+    return 0;
+  }
   std::ofstream convergence(out + "rendering_convergence.csv");
   convergence << "dataset,max_step_voxels,tolerance,rmse_vs_finest,max_vs_finest,max_vs_half_step,time_s\n";
   ReferenceConvergence(bench, datasets[1], convergence);
@@ -604,17 +647,8 @@ int main(int argc, char* argv[])
   FunctionCount(bench, datasets[0], counts);
 
   std::ofstream skipping(out + "rendering_skipping.csv");
-  skipping << "dataset,skipping_off_s,skipping_on_s\n";
-  for (const Dataset& d : datasets)
-  {
-    Skipping(bench, d, skipping);
-  }
-  {
-    Dataset withAir = datasets[0];
-    withAir.Name = "engine-air-visible";
-    withAir.Functions = AutomaticFunctions(withAir.Image, 3);
-    Skipping(bench, withAir, skipping);
-  }
+  skipping << skippingHeader;
+  SkippingRows(bench, datasets, skipping);
 
   std::ofstream edits(out + "rendering_edit.csv");
   edits << "dataset,ordinary_frame_s,frame_after_edit_s\n";

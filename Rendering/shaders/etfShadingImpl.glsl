@@ -18,7 +18,9 @@
       // uniform array lookup per sample costs more than it saves on llvmpipe):
       // inside an active block the remaining whole steps are counted down.
       etf_blockStepsLeft -= 1.0;
-      if (etf_blockStepsLeft < 0.0)
+      // A loop run at most once, not an if: llvmpipe runs an if's body for
+      // every SIMD lane group (masked), but leaves a loop no lane enters.
+      while (etf_blockStepsLeft < 0.0)
       {
         ivec3 etf_block = etf_blockOf(g_dataPos);
         float etf_steps = etf_stepsInsideBlock(g_dataPos, etf_block);
@@ -30,16 +32,25 @@
         {
           // Leap to the last sample inside this inactive block; the segments
           // jumped over lie inside it and carry less than the skipping bound.
-          float etf_leap = min(etf_steps, max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
+          // The segment modes land one step short and let the next iteration
+          // fetch the last sample's features as the new previous ones without
+          // compositing (etf_hasPrevious = false): no feature fetch in this
+          // branch, which llvmpipe would pay on every sample (masked SIMD).
+#if ETF_MODE == 2
+          float etf_leap = etf_steps;
+#else
+          float etf_leap = etf_steps - 1.0;
+#endif
+          etf_leap = min(etf_leap, max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
           if (etf_leap >= 1.0)
           {
             g_dataPos += etf_leap * g_dirStep;
             g_currentT += etf_leap;
-#if ETF_MODE != 2
-            etf_previousFeature = etf_features(g_dataPos);
-#endif
+            etf_hasPrevious = false;
           }
+          etf_blockStepsLeft = 0.0;
         }
+        break;
       }
 #endif
     }

@@ -232,12 +232,14 @@ int main(int argc, char* argv[])
     double Rmse;
     double Maximum;
   };
-  // Measured (llvmpipe, 96 x 96): analytic and numerical RMSE 0.0026, max
-  // 0.021; point sampled RMSE 0.0027, max 0.051. Bounds: 1.5x.
+  // Measured (llvmpipe, 96 x 96) since the mapper integrates the partial last
+  // segment: analytic and numerical RMSE 0.00123, max 0.0227; point sampled
+  // RMSE 0.00151, max 0.0515 (before: 0.0026 / 0.021 and 0.0027 / 0.051).
+  // Bounds: 1.5x.
   const Bound bounds[] = {
-    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.004, 0.032 },
-    { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.004, 0.032 },
-    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.0041, 0.077 },
+    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.0019, 0.034 },
+    { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.0019, 0.034 },
+    { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.0023, 0.077 },
   };
   for (const Bound& b : bounds)
   {
