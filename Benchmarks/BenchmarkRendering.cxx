@@ -39,6 +39,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -526,6 +527,16 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   withAir.Name = "engine-air-visible";
   withAir.Functions = AutomaticFunctions(withAir.Image, 3);
   Skipping(bench, withAir, csv);
+  // A set with blocks to skip: the baseline test's fitted Engine ETFs.
+  std::ifstream json(bench.Opt.DataDirectory + "/../Testing/Data/engine_etfs.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  Dataset fitted = datasets[0];
+  fitted.Name = "engine-fitted-json";
+  fitted.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  if (!text.empty() && fitted.Functions->FromJSON(text))
+  {
+    Skipping(bench, fitted, csv);
+  }
 }
 
 void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
