@@ -4,7 +4,7 @@
 # scikit-learn comparison need the second (ETF_BENCHMARK_DEPENDENCIES=1).
 set -euo pipefail
 packages=(build-essential cmake libvtk9-dev python3-vtk9 libeigen3-dev
-  xvfb xauth mesa-utils python3-numpy libegl-dev libegl-mesa0)
+  xvfb xauth mesa-utils libgl1-mesa-dri libegl-dev libegl-mesa0 python3-numpy)
 if [ "${ETF_BENCHMARK_DEPENDENCIES:-0}" = 1 ]; then
   packages+=(python3-sklearn python3-matplotlib)
 fi
