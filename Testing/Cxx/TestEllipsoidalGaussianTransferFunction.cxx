@@ -2,6 +2,7 @@
 // Expected numbers are computed here from the textbook formulas (Eigen for the
 // linear algebra), not taken from the class.
 #include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "etfTransferFunctionSnapshot.h"
 
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -63,29 +64,6 @@ public:
   }
   int Count = 0;
 };
-
-/// Every stored value of every ETF, for bitwise comparisons.
-std::vector<double> Snapshot(ETF* tf)
-{
-  std::vector<double> values;
-  for (int j = 0; j < tf->GetNumberOfFunctions(); ++j)
-  {
-    double c[2], s[3], rgb[3];
-    tf->GetCenter(j, c);
-    tf->GetCovariance(j, s);
-    tf->GetColor(j, rgb);
-    values.insert(values.end(), { c[0], c[1], s[0], s[1], s[2], tf->GetPeakOpacity(j), rgb[0],
-                                  rgb[1], rgb[2], tf->GetVisibility(j) ? 1.0 : 0.0,
-                                  tf->GetLocked(j) ? 1.0 : 0.0, tf->GetWeight(j) });
-  }
-  return values;
-}
-
-bool BitwiseEqual(const std::vector<double>& a, const std::vector<double>& b)
-{
-  return a.size() == b.size() &&
-    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
 
 /// R diag(a^2, b^2) R^T for the major axis at angle theta (radians).
 Eigen::Matrix2d ReferenceCovariance(double a, double b, double theta)
