@@ -95,10 +95,11 @@ bool ParseOptions(int argc, char* argv[], Options& options)
 }
 
 // ETFs of the background (air in CT, or the medium around a specimen): those
-// whose mean lies within a tenth of the feature ranges of the histogram's mode,
-// the most frequent (value, gradient magnitude), at no higher gradient. Drawn
-// at their mixture weight they fill the volume's box with fog, so the main job
-// hides them (an undoable edit) unless asked not to.
+// whose mean value lies within a tenth of the value range of the histogram's
+// mode, the most frequent (value, gradient magnitude), whatever their gradient
+// (the noise around air has gradients too). Drawn at their mixture weight they
+// fill the volume's box with fog, so the main job hides them (an undoable
+// edit) unless asked not to.
 void HideBackground(vtkEllipsoidalGaussianTransferFunction* functions, vtkImageData* histogram)
 {
   vtkDataArray* counts = histogram->GetPointData()->GetScalars();
@@ -110,12 +111,12 @@ void HideBackground(vtkEllipsoidalGaussianTransferFunction* functions, vtkImageD
   double mode[3], bounds[6];
   histogram->GetPoint(modeBin, mode);
   histogram->GetBounds(bounds);
-  const double tolerance[2] = { 0.1 * (bounds[1] - bounds[0]), 0.1 * (bounds[3] - bounds[2]) };
+  const double tolerance = 0.1 * (bounds[1] - bounds[0]);
   for (int e = 0; e < functions->GetNumberOfFunctions(); ++e)
   {
     double center[2];
     functions->GetCenter(e, center);
-    if (std::abs(center[0] - mode[0]) < tolerance[0] && center[1] < mode[1] + tolerance[1])
+    if (std::abs(center[0] - mode[0]) < tolerance)
     {
       functions->SetVisibility(e, false);
       std::cout << "hiding ETF " << e << " (background near the histogram's mode at value "
