@@ -7,7 +7,7 @@
 // the frame right after an ETF edit vs an ordinary frame.
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
-//                      [--skipping-only]
+//                      [--skipping-only] [--function-count-only]
 //
 // Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
 // rendering_k.csv, rendering_skipping.csv, rendering_edit.csv into the output
@@ -58,6 +58,7 @@ struct Options
   int Views = 8;
   bool Quick = false;
   bool SkippingOnly = false; // only the skipping rows (quick before/after checks)
+  bool FunctionCountOnly = false; // only the k = 3..6 rows (the paper's Table 1)
 };
 
 struct Errors
@@ -469,7 +470,9 @@ void FunctionCount(Bench& bench, const Dataset& d, std::ofstream& csv)
   std::printf("  %-4s %-12s %-12s\n", "k", "analytic s", "numerical s");
   for (int k = 3; k <= 6; ++k)
   {
-    auto functions = HideAir(AutomaticFunctions(d.Image, k), d.Image);
+    // All k visible, air ones included: the paper's Table 1 measures the cost
+    // of k ETFs, and hiding the air ones left only 1-2 to render.
+    auto functions = AutomaticFunctions(d.Image, k);
     bench.Mapper->SetTransferFunction(functions);
     double t[2];
     for (int mode = 0; mode < 2; ++mode)
@@ -594,6 +597,10 @@ int main(int argc, char* argv[])
     {
       options.SkippingOnly = true;
     }
+    else if (arg == "--function-count-only")
+    {
+      options.FunctionCountOnly = true;
+    }
     else if (arg == "--quick")
     {
       options.Quick = true;
@@ -639,6 +646,14 @@ int main(int argc, char* argv[])
     SkippingRows(bench, datasets, skipping);
     return 0;
   }
+  const std::string countsHeader = "dataset,k,analytic_frame_s,numerical_frame_s\n";
+  if (options.FunctionCountOnly)
+  {
+    std::ofstream counts(out + "rendering_k.csv");
+    counts << countsHeader;
+    FunctionCount(bench, datasets[0], counts);
+    return 0;
+  }
   std::ofstream convergence(out + "rendering_convergence.csv");
   convergence << "dataset,max_step_voxels,tolerance,rmse_vs_finest,max_vs_finest,max_vs_half_step,time_s\n";
   ReferenceConvergence(bench, datasets[1], convergence);
@@ -654,7 +669,7 @@ int main(int argc, char* argv[])
   }
 
   std::ofstream counts(out + "rendering_k.csv");
-  counts << "dataset,k,analytic_frame_s,numerical_frame_s\n";
+  counts << countsHeader;
   FunctionCount(bench, datasets[0], counts);
 
   std::ofstream skipping(out + "rendering_skipping.csv");
