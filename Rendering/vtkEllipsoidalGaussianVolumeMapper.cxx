@@ -119,6 +119,9 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkMTimeType LastUploadTime = 0;
   std::string LastShaderCode;
   std::vector<float> ErfTable = MakeErfTable();
+  // Which optional uniform groups the custom uniforms hold now (see GPURender).
+  bool HasErfTable = false;
+  bool HasBlockUniforms = false;
 
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
   PackedFunctions LastFlagged;
@@ -399,15 +402,39 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   uniforms->SetUniform1fv("etf_logTau", MaximumFunctions, packed.LogTau);
   uniforms->SetUniform3fv("etf_color", MaximumFunctions, packed.Color);
   uniforms->SetUniform4f("etf_valueMap", valueMap);
-  uniforms->SetUniform1fv("etf_erfTable", ErfTableSize, impl.ErfTable.data());
-  const std::vector<int>& words = impl.Blocks.GetActiveWords();
-  uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
-  int counts[3];
-  impl.Blocks.GetBlockCounts(counts);
-  float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
-    static_cast<float>(counts[2]) };
-  uniforms->SetUniform3f("etf_blockCount", blockCount);
-  uniforms->SetUniformf("etf_blockSize", static_cast<float>(impl.Blocks.GetBlockSize()));
+  // Every custom uniform is declared in the shader, so the erf table (1024
+  // floats; GL guarantees only 1024 fragment uniform components) and the
+  // block flags are held only by the variants that read them. They come and
+  // go with a mode switch, which rebuilds the shader anyway.
+  const bool needsErfTable = this->IntegrationMode == NUMERICAL;
+  if (needsErfTable)
+  {
+    uniforms->SetUniform1fv("etf_erfTable", ErfTableSize, impl.ErfTable.data());
+  }
+  else if (impl.HasErfTable)
+  {
+    uniforms->RemoveUniform("etf_erfTable");
+  }
+  impl.HasErfTable = needsErfTable;
+  if (skipping)
+  {
+    const std::vector<int>& words = impl.Blocks.GetActiveWords();
+    uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
+    int counts[3];
+    impl.Blocks.GetBlockCounts(counts);
+    float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
+      static_cast<float>(counts[2]) };
+    uniforms->SetUniform3f("etf_blockCount", blockCount);
+    uniforms->SetUniformf("etf_blockSize", static_cast<float>(impl.Blocks.GetBlockSize()));
+  }
+  else if (impl.HasBlockUniforms)
+  {
+    for (const char* name : { "etf_blockWords", "etf_blockCount", "etf_blockSize" })
+    {
+      uniforms->RemoveUniform(name);
+    }
+  }
+  impl.HasBlockUniforms = skipping;
 
   impl.SawUpdateShaderEvent = false;
   this->Superclass::GPURender(ren, vol);
