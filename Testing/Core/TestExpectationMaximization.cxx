@@ -14,6 +14,7 @@
 
 namespace
 {
+using etf_test::Histogram;
 using etf_test::SameBits;
 
 
@@ -76,25 +77,6 @@ etf::WeightedSamples Draw(const etf::GaussianMixture& truth, int count, std::uin
     samples.Add(x.data(), 1.0);
   }
   return samples;
-}
-
-/// The same samples as a 2D histogram with bin width h: bin centre, count.
-etf::WeightedSamples Histogram(const etf::WeightedSamples& points, double h)
-{
-  std::map<std::pair<long, long>, double> bins;
-  for (std::size_t i = 0; i < points.Size(); ++i)
-  {
-    const double* x = points.Point(i);
-    bins[{ std::lround(std::floor(x[0] / h)), std::lround(std::floor(x[1] / h)) }] += points.Weights[i];
-  }
-  etf::WeightedSamples histogram;
-  histogram.Dimension = 2;
-  for (const auto& bin : bins)
-  {
-    const double centre[2] = { (bin.first.first + 0.5) * h, (bin.first.second + 0.5) * h };
-    histogram.Add(centre, bin.second);
-  }
-  return histogram;
 }
 
 /// A deliberately poor start: means shifted, unit covariances, equal weights.

@@ -14,6 +14,7 @@
 
 namespace
 {
+using etf_test::Histogram;
 using etf_test::SameBits;
 
 
@@ -68,23 +69,6 @@ etf::WeightedSamples Draw(const etf::GaussianMixture& truth, int count, std::uin
     samples.Add(x.data(), 1.0);
   }
   return samples;
-}
-
-etf::WeightedSamples Histogram(const etf::WeightedSamples& points, double h)
-{
-  std::map<std::pair<long, long>, double> bins;
-  for (std::size_t i = 0; i < points.Size(); ++i)
-  {
-    const double* x = points.Point(i);
-    bins[{ std::lround(std::floor(x[0] / h)), std::lround(std::floor(x[1] / h)) }] += points.Weights[i];
-  }
-  etf::WeightedSamples histogram;
-  for (const auto& bin : bins)
-  {
-    const double centre[2] = { (bin.first.first + 0.5) * h, (bin.first.second + 0.5) * h };
-    histogram.Add(centre, bin.second);
-  }
-  return histogram;
 }
 
 /// Every true cluster has its own fitted (unlocked) component whose mean is

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <map>
+#include <utility>
 
 namespace etf_test
 {
@@ -19,6 +21,26 @@ inline bool SameBits(const etf::GaussianComponent& a, const etf::GaussianCompone
     std::memcmp(&a.Weight, &b.Weight, sizeof(double)) == 0 &&
     std::memcmp(a.Mean.data(), b.Mean.data(), sizeof(double) * a.Mean.size()) == 0 &&
     std::memcmp(a.Covariance.data(), b.Covariance.data(), sizeof(double) * a.Covariance.size()) == 0;
+}
+
+/// 2D points binned with bin width h: one sample per non-empty bin at the
+/// bin centre, weighted by the bin's total weight.
+inline etf::WeightedSamples Histogram(const etf::WeightedSamples& points, double h)
+{
+  std::map<std::pair<long, long>, double> bins;
+  for (std::size_t i = 0; i < points.Size(); ++i)
+  {
+    const double* x = points.Point(i);
+    bins[{ std::lround(std::floor(x[0] / h)), std::lround(std::floor(x[1] / h)) }] += points.Weights[i];
+  }
+  etf::WeightedSamples histogram;
+  histogram.Dimension = 2;
+  for (const auto& bin : bins)
+  {
+    const double centre[2] = { (bin.first.first + 0.5) * h, (bin.first.second + 0.5) * h };
+    histogram.Add(centre, bin.second);
+  }
+  return histogram;
 }
 
 inline bool SameBits(const etf::GaussianMixture& a, const etf::GaussianMixture& b)
