@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 # C is enabled too: VTK's MPI dependencies look for MPI_C (see platform notes).
-project(EllipsoidalGaussianTF VERSION 0.1.0 LANGUAGES C CXX)
+project(vtketf VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,72 +8,144 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 
 include(GNUInstallDirs)
 # Programs in bin/, libraries in lib/, as in an install tree.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Installed libraries find each other, and programs find them, relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
-option(ETF_BUILD_TESTING "Build the tests" ON)
-option(ETF_WRAP_PYTHON "Wrap the VTK classes for Python" ON)
+option(VTKETF_BUILD_TESTING "Build the tests" ON)
+option(VTKETF_BUILD_APPS "Build etf-explore and the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # An explicit component list: without one, Debian's VTK fails on Qt5 files.
-find_package(VTK 9.1 REQUIRED COMPONENTS
+# Every module linked anywhere in the project must be listed here.
+set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
-  FiltersCore ImagingCore ImagingGeneral ImagingMath ImagingStatistics
-  IOCore IOImage IOLegacy
-  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  InteractionStyle RenderingFreeType TestingRendering
-  jsoncpp
+  RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
+  jsoncpp)
+# What the modules themselves need (vtketf-config.cmake asks for these).
+set(vtketf_vtk_module_components ${vtketf_vtk_components})
+if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
+  list(APPEND vtketf_vtk_components
+    FiltersCore ImagingCore ImagingGeneral ImagingMath ImagingStatistics
+    IOCore IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${vtketf_vtk_components}
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
+
+# Python wrapping only where this VTK has it (VTK::WrappingPythonCore).
+set(vtketf_python_default OFF)
+if (TARGET VTK::WrappingPythonCore)
+  set(vtketf_python_default ON)
+endif ()
+option(VTKETF_WRAP_PYTHON "Wrap the VTK classes for Python" ${vtketf_python_default})
+if (VTKETF_WRAP_PYTHON AND NOT TARGET VTK::WrappingPythonCore)
+  message(FATAL_ERROR "VTKETF_WRAP_PYTHON is ON but this VTK (${VTK_DIR}) has no Python "
+    "wrapping (VTK::WrappingPythonCore): turn it OFF or use a VTK built with Python.")
+endif ()
+
+# The headless EGL window is needed only where VTK cannot render without X by
+# itself (before 9.4, VTK picks EGL at run time) and only where EGL exists.
+find_package(OpenGL COMPONENTS EGL)
+set(vtketf_headless_default OFF)
+if (TARGET OpenGL::EGL AND VTK_VERSION VERSION_LESS 9.4)
+  set(vtketf_headless_default ON)
+endif ()
+option(VTKETF_BUILD_HEADLESS "Build vtkEGLHeadlessRenderWindow (VTK < 9.4 with EGL)"
+  ${vtketf_headless_default})
 
 # Plain C++ maths, no VTK: EM, greedy EM, ETF algebra, the segment integral.
 add_subdirectory(Core)
 
-# The VTK modules (one vtk.module per module directory, as in VTK itself).
-set(etf_module_files
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
+# The VTK modules, in pipeline order (one vtk.module per module folder, as in
+# VTK itself: vtk_module_build add_subdirectory()s each).
+set(vtketf_module_dirs
+  Common/TransferFunction
+  Filters/Mixture
+  Rendering/Volume
+  Rendering/Reference)
+if (VTKETF_BUILD_HEADLESS)
+  list(APPEND vtketf_module_dirs Rendering/Headless)
+endif ()
+set(vtketf_module_files)
+foreach (dir IN LISTS vtketf_module_dirs)
+  list(APPEND vtketf_module_files "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/vtk.module")
+endforeach ()
 vtk_module_scan(
-  MODULE_FILES        ${etf_module_files}
-  REQUEST_MODULES     ETF::Filters ETF::Rendering
-  PROVIDES_MODULES    etf_modules
+  MODULE_FILES        ${vtketf_module_files}
+  WANT_BY_DEFAULT     ON
+  PROVIDES_MODULES    vtketf_modules
   ENABLE_TESTS        OFF)
 vtk_module_build(
-  MODULES             ${etf_modules}
-  INSTALL_EXPORT      ETF
+  MODULES             ${vtketf_modules}
+  PACKAGE             vtketf
+  INSTALL_EXPORT      vtketf
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtketf"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtketf"
   VERSION             "${PROJECT_VERSION}")
 
-if (ETF_WRAP_PYTHON)
+if (VTKETF_WRAP_PYTHON)
   find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)
-  # Relative to the build or install prefix, as Debian's VTK lays it out.
-  set(etf_python_destination "lib/python3/dist-packages")
+  # Where this VTK keeps its own Python modules, relative to the prefix.
+  if (DEFINED VTK_PYTHONPATH)
+    set(vtketf_python_destination "${VTK_PYTHONPATH}")
+  else ()
+    vtk_module_python_default_destination(vtketf_python_destination)
+  endif ()
   vtk_module_wrap_python(
-    MODULES             ${etf_modules}
-    TARGET              ETF::Python
-    INSTALL_EXPORT      ETFPython
+    MODULES             ${vtketf_modules}
+    TARGET              vtketf::ETFPython
+    INSTALL_EXPORT      vtketfPython
     PYTHON_PACKAGE      "vtketf"
-    MODULE_DESTINATION  "${etf_python_destination}"
+    MODULE_DESTINATION  "${vtketf_python_destination}"
     CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtketf"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     BUILD_STATIC        OFF)
-  configure_file(Wrapping/Python/vtketf/__init__.py
-    "${CMAKE_BINARY_DIR}/${etf_python_destination}/vtketf/__init__.py" COPYONLY)
-  install(FILES Wrapping/Python/vtketf/__init__.py
-    DESTINATION "${etf_python_destination}/vtketf")
-  set(ETF_PYTHONPATH "${CMAKE_BINARY_DIR}/${etf_python_destination}")
+  set(vtketf_python_files __init__.py)
+  foreach (file IN LISTS vtketf_python_files)
+    configure_file("Wrapping/Python/vtketf/${file}"
+      "${CMAKE_BINARY_DIR}/${vtketf_python_destination}/vtketf/${file}" COPYONLY)
+    install(FILES "Wrapping/Python/vtketf/${file}"
+      DESTINATION "${vtketf_python_destination}/vtketf")
+  endforeach ()
+  set(VTKETF_PYTHONPATH "${CMAKE_BINARY_DIR}/${vtketf_python_destination}")
 endif ()
 
-add_subdirectory(Apps)
-add_subdirectory(Benchmarks)
+# find_package(vtketf) from an install tree (CMake/vtketf-config.cmake.in).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/vtketf-config.cmake.in
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/vtketf/vtketf-config.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtketf")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/vtketf/vtketf-config-version.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/vtketf/vtketf-config.cmake"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/vtketf/vtketf-config-version.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtketf")
 
-if (ETF_BUILD_TESTING)
+if (VTKETF_BUILD_APPS)
+  add_subdirectory(Apps)
+  add_subdirectory(Benchmarks)
+endif ()
+
+if (VTKETF_BUILD_TESTING)
   include(CTest)
   enable_testing()
+  include(vtketfTesting)
+  add_subdirectory(Core/Testing)
+  foreach (dir IN LISTS vtketf_module_dirs)
+    foreach (kind IN ITEMS Cxx Python)
+      if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/Testing/${kind}/CMakeLists.txt")
+        add_subdirectory("${dir}/Testing/${kind}")
+      endif ()
+    endforeach ()
+  endforeach ()
   add_subdirectory(Testing)
 endif ()

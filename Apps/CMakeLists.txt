@@ -1,9 +1,14 @@
 # etf-explore: the main job (see the README).
 add_executable(etf-explore etf-explore.cxx etfHistogramPlot.cxx)
 target_link_libraries(etf-explore PRIVATE
-  ETF::Filters ETF::Rendering
+  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+if (TARGET vtketf::ETFRenderingHeadless)
+  # Renders without X through EGL when there is no display.
+  target_link_libraries(etf-explore PRIVATE vtketf::ETFRenderingHeadless)
+  target_compile_definitions(etf-explore PRIVATE VTKETF_HAVE_HEADLESS=1)
+endif ()
 vtk_module_autoinit(TARGETS etf-explore MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 install(TARGETS etf-explore RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -7,8 +7,11 @@
 // one it renders through EGL, with no X server.
 #include "etfHistogramPlot.h"
 
-#include "vtkCamera.h"
+#ifdef VTKETF_HAVE_HEADLESS
 #include "vtkEGLHeadlessRenderWindow.h"
+#endif
+
+#include "vtkCamera.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 #include "vtkImageAppend.h"
 #include "vtkInteractorStyleTrackballCamera.h"
@@ -143,7 +146,13 @@ vtkSmartPointer<vtkImageData> RenderVolume(vtkAlgorithmOutput* volumePort,
   }
   else
   {
+#ifdef VTKETF_HAVE_HEADLESS
     window = vtkSmartPointer<vtkEGLHeadlessRenderWindow>::New();
+#else
+    // This VTK renders off screen by itself (9.4 and later pick EGL at run time).
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+#endif
   }
   window->SetSize(size, size);
   window->SetMultiSamples(0);

@@ -531,7 +531,7 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   withAir.Functions = AutomaticFunctions(withAir.Image, 3);
   Skipping(bench, withAir, csv);
   // A set with blocks to skip: the baseline test's fitted Engine ETFs.
-  std::ifstream json(bench.Opt.DataDirectory + "/../Testing/Data/engine_etfs.json");
+  std::ifstream json(bench.Opt.DataDirectory + "/../Rendering/Volume/Testing/Data/engine_etfs.json");
   const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   Dataset fitted = datasets[0];
   fitted.Name = "engine-fitted-json";

@@ -4,14 +4,14 @@
 # benchmark_sklearn.py compares the fitted mixtures with scikit-learn.
 add_executable(BenchmarkFoundation BenchmarkFoundation.cxx)
 target_link_libraries(BenchmarkFoundation PRIVATE
-  ETF::Filters etfcore
+  vtketf::ETFFiltersMixture vtketf::Core
   VTK::IOImage VTK::ImagingGeneral VTK::ImagingMath VTK::ImagingStatistics VTK::ImagingCore)
 
 # Rendering: error vs frame time against the CPU reference (BenchmarkRendering.cxx);
 # plot_rendering.py draws the curves. Needs an X display (xvfb-run).
 add_executable(BenchmarkRendering BenchmarkRendering.cxx)
 target_link_libraries(BenchmarkRendering PRIVATE
-  ETF::Filters ETF::Rendering etfcore
+  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFRenderingReference vtketf::Core
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,5 +1,7 @@
 # The maths stands alone: no VTK here, only the standard library and Eigen.
-add_library(etfcore STATIC
+# Exported as vtketf::Core; its headers are installed beside the VTK modules'
+# (the VTK classes' private parts include them).
+set(core_sources
   BoxBound.cxx
   EllipseAlgebra.cxx
   ExpectationMaximization.cxx
@@ -8,7 +10,30 @@ add_library(etfcore STATIC
   PerceptualColors.cxx
   ReferenceIntegrator.cxx
   SegmentIntegral.cxx)
-target_include_directories(etfcore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(etfcore PUBLIC Eigen3::Eigen)
-target_compile_options(etfcore PRIVATE -Wall -Wextra)
+set(core_headers
+  BoxBound.h
+  EllipseAlgebra.h
+  ExpectationMaximization.h
+  FeatureSpace.h
+  GaussLegendre.h
+  GaussianMixture.h
+  GreedyMixtureFitter.h
+  PerceptualColors.h
+  ReferenceIntegrator.h
+  SegmentIntegral.h)
+# Shared or static with BUILD_SHARED_LIBS, like the VTK modules that use it.
+add_library(vtketfCore ${core_sources} ${core_headers})
+add_library(vtketf::Core ALIAS vtketfCore)
+set_target_properties(vtketfCore PROPERTIES EXPORT_NAME Core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vtketfCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vtketf>")
+target_link_libraries(vtketfCore PUBLIC Eigen3::Eigen)
+target_compile_options(vtketfCore PRIVATE -Wall -Wextra)
+# In the same export set as the VTK modules: their targets name it in their
+# link interface (always in a static build), so find_package(vtketf) must know it.
+install(TARGETS vtketfCore EXPORT vtketf
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES ${core_headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtketf")

@@ -6,4 +6,4 @@ build=${ETF_BUILD_DIR:-$top/build}
 bash "$top/Scripts/install-dependencies.sh"
 bash "$top/Scripts/build.sh"
 cd "$build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j 2 "$@"

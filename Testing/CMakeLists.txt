@@ -1,23 +1,43 @@
-set(ETF_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
-set(ETF_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
-set(ETF_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
-file(MAKE_DIRECTORY "${ETF_TEST_OUTPUT_DIR}")
+# Tests that belong to no single module: the test machinery itself, the
+# install tree, the main job. Each module's own tests are in <Module>/Testing.
 
-add_subdirectory(Core)
-add_subdirectory(Cxx)
-add_subdirectory(Python)
+# The failure regex must catch what VTK prints for vtkErrorMacro: this test
+# emits one on purpose and exits 0, so it passes only if the regex fails it.
+add_executable(TestErrorMacroFailsTest Support/TestErrorMacroFailsTest.cxx)
+target_link_libraries(TestErrorMacroFailsTest PRIVATE VTK::CommonCore)
+add_test(NAME Testing.ErrorMacroFailsTest COMMAND TestErrorMacroFailsTest)
+set_tests_properties(Testing.ErrorMacroFailsTest PROPERTIES LABELS "Testing"
+  FAIL_REGULAR_EXPRESSION "${VTKETF_TEST_FAIL_REGEX}" WILL_FAIL TRUE)
 
-if (ETF_WRAP_PYTHON)
-  add_test(NAME Install.PythonImport
-    COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}
-      -DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix -DPYTHON=${Python3_EXECUTABLE}
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndImport.cmake")
-  set_tests_properties(Install.PythonImport PROPERTIES LABELS "python")
-endif ()
+# A static build: configures the whole project with BUILD_SHARED_LIBS=OFF (this
+# failed at generate time while Core was in no export set), builds the Core
+# tests and runs them.
+add_test(NAME Testing.StaticBuild
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBINARY_DIR=${CMAKE_BINARY_DIR}/Testing/static-build
+    -DPYTHON=${Python3_EXECUTABLE}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/StaticBuild.cmake")
+set_tests_properties(Testing.StaticBuild PROPERTIES LABELS "Testing;install" TIMEOUT 900)
+
+# Installs the build tree into a fresh prefix; a tiny external project finds it
+# with find_package(vtketf) and links the modules; Python imports vtketf from
+# the prefix alone.
+add_test(NAME Testing.InstallTree
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Install/Consumer
+    -DCONSUMER_BINARY=${CMAKE_BINARY_DIR}/Testing/install-consumer
+    -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_WRAPPED=${VTKETF_WRAP_PYTHON}
+    -DPYTHON_DESTINATION=${vtketf_python_destination}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake")
+set_tests_properties(Testing.InstallTree PROPERTIES LABELS "Testing;install" TIMEOUT 900)
 
 # The README's main job, end to end (renders: needs a display or EGL).
+if (NOT TARGET etf-explore)
+  return ()
+endif ()
 add_test(NAME Apps.MainJob
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:etf-explore>
-    -DINPUT=${ETF_DATA_DIR}/engine_ct.nhdr -DPREFIX=${ETF_TEST_OUTPUT_DIR}/mainjob-engine
+    -DINPUT=${VTKETF_DATA_DIR}/engine_ct.nhdr -DPREFIX=${VTKETF_TEST_OUTPUT_DIR}/mainjob-engine
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Apps/RunMainJob.cmake")
-set_tests_properties(Apps.MainJob PROPERTIES LABELS "apps")
+set_tests_properties(Apps.MainJob PROPERTIES LABELS "Apps")

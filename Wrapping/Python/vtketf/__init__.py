@@ -1,10 +1,25 @@
 """Ellipsoidal Gaussian transfer functions for VTK.
 
     from vtketf import vtkGMMHistogramFilter, vtkEllipsoidalGaussianTransferFunction
+    from vtketf import vtkEllipsoidalGaussianVolumeMapper
+
+The package gathers the wrapped modules, in pipeline order:
+vtketfCommonTransferFunction (the ETF set), vtketfFiltersMixture (histogram
+and greedy EM), vtketfRenderingVolume (the GPU mapper), vtketfRenderingReference
+(the CPU reference) and, where built, vtketfRenderingHeadless (EGL window).
 """
 # The VTK classes these modules derive from must be registered first.
+import vtkmodules.vtkCommonDataModel  # noqa: F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
-from .vtketfFilters import *  # noqa: F401,F403
-from .vtketfRendering import *  # noqa: F401,F403
+from .vtketfCommonTransferFunction import *  # noqa: F401,F403
+from .vtketfFiltersMixture import *  # noqa: F401,F403
+from .vtketfRenderingVolume import *  # noqa: F401,F403
+from .vtketfRenderingReference import *  # noqa: F401,F403
+
+try:
+    from .vtketfRenderingHeadless import *  # noqa: F401,F403
+except ImportError:  # built only for VTK < 9.4 with EGL
+    pass

@@ -1,0 +1,1 @@
+vtketf_add_cxx_tests(LINK vtketf::ETFRenderingReference vtketf::ETFRenderingVolume vtketf::ETFFiltersMixture vtketf::ETFCommonTransferFunction vtketf::Core LABELS rendering)

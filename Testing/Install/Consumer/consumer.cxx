@@ -1,0 +1,26 @@
+// Uses an installed vtketf: a VTK class of a module and the plain C++ core.
+#include "EllipseAlgebra.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkGMMHistogramFilter.h"
+#include "vtkNew.h"
+
+#include <cmath>
+#include <cstdio>
+
+int main()
+{
+  vtkNew<vtkGMMHistogramFilter> filter;
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> functions;
+  const double center[2] = { 1.0, 2.0 };
+  const double color[3] = { 1.0, 0.0, 0.0 };
+  const int index = functions->AddFunctionFromRadii(center, 3.0, 1.0, 30.0, 0.5, color);
+  double radii[2];
+  functions->GetRadii(index, radii);
+  if (index != 0 || std::abs(radii[0] - 3.0) > 1e-12 || filter->GetNumberOfBins()[0] != 256)
+  {
+    std::printf("unexpected values from the installed vtketf\n");
+    return 1;
+  }
+  std::printf("vtketf consumer: ok (radii %g %g)\n", radii[0], radii[1]);
+  return 0;
+}
