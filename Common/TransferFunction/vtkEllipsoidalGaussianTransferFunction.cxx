@@ -1,5 +1,9 @@
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
+#include "vtkETFFeatureSpace.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
 #include "EllipseAlgebra.h"
@@ -325,6 +329,7 @@ struct vtkEllipsoidalGaussianTransferFunction::Internals
   State Current;
   std::deque<State> UndoStack;
   std::deque<State> RedoStack;
+  vtkNew<vtkETFFeatureSpace> FeatureSpace;
 };
 
 // Errors from const accessors: vtkErrorMacro handles a const this.
@@ -927,15 +932,95 @@ bool vtkEllipsoidalGaussianTransferFunction::Load(const char* fileName)
   return true;
 }
 
-void vtkEllipsoidalGaussianTransferFunction::DeepCopy(vtkEllipsoidalGaussianTransferFunction* other)
+void vtkEllipsoidalGaussianTransferFunction::CopyFunctions(
+  vtkEllipsoidalGaussianTransferFunction* other)
 {
   if (!other)
   {
-    vtkErrorMacro(<< "DeepCopy: null source");
+    vtkErrorMacro(<< "CopyFunctions: null source");
     return;
   }
   State candidate = other->Impl->Current;
   etfCommit(candidate);
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianTransferFunction::Initialize()
+{
+  this->Superclass::Initialize();
+  Internals& impl = *this->Impl;
+  if (!impl.Current.Functions.empty() || !impl.Current.FeatureNames.empty() ||
+    !impl.UndoStack.empty() || !impl.RedoStack.empty())
+  {
+    impl.Current = State();
+    impl.UndoStack.clear();
+    impl.RedoStack.clear();
+    this->Modified();
+  }
+}
+
+void vtkEllipsoidalGaussianTransferFunction::ShallowCopy(vtkDataObject* source)
+{
+  // The state is plain values: a shallow copy is a deep one.
+  this->DeepCopy(source);
+}
+
+void vtkEllipsoidalGaussianTransferFunction::DeepCopy(vtkDataObject* source)
+{
+  auto* other = vtkEllipsoidalGaussianTransferFunction::SafeDownCast(source);
+  if (!other)
+  {
+    vtkErrorMacro(<< "DeepCopy: the source is not a vtkEllipsoidalGaussianTransferFunction");
+    return;
+  }
+  this->Superclass::DeepCopy(source);
+  if (other == this)
+  {
+    return;
+  }
+  Internals& impl = *this->Impl;
+  impl.FeatureSpace->DeepCopy(other->Impl->FeatureSpace);
+  if (!(impl.Current == other->Impl->Current) || !impl.UndoStack.empty() ||
+    !impl.RedoStack.empty())
+  {
+    impl.Current = other->Impl->Current;
+    impl.UndoStack.clear();
+    impl.RedoStack.clear();
+    this->Modified();
+  }
+}
+
+vtkEllipsoidalGaussianTransferFunction* vtkEllipsoidalGaussianTransferFunction::GetData(
+  vtkInformation* info)
+{
+  return info ? vtkEllipsoidalGaussianTransferFunction::SafeDownCast(info->Get(DATA_OBJECT()))
+              : nullptr;
+}
+
+vtkEllipsoidalGaussianTransferFunction* vtkEllipsoidalGaussianTransferFunction::GetData(
+  vtkInformationVector* v, int i)
+{
+  return vtkEllipsoidalGaussianTransferFunction::GetData(v->GetInformationObject(i));
+}
+
+vtkETFFeatureSpace* vtkEllipsoidalGaussianTransferFunction::GetFeatureSpace()
+{
+  return this->Impl->FeatureSpace;
+}
+
+void vtkEllipsoidalGaussianTransferFunction::SetFeatureSpace(vtkETFFeatureSpace* space)
+{
+  if (!space)
+  {
+    vtkErrorMacro(<< "SetFeatureSpace: null feature space");
+    return;
+  }
+  this->Impl->FeatureSpace->DeepCopy(space);
+}
+
+vtkMTimeType vtkEllipsoidalGaussianTransferFunction::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Impl->FeatureSpace->GetMTime());
 }
 
 //------------------------------------------------------------------------------
@@ -1025,4 +1110,5 @@ void vtkEllipsoidalGaussianTransferFunction::PrintSelf(ostream& os, vtkIndent in
   os << indent << "UndoSteps: " << this->Impl->UndoStack.size() << "\n";
   os << indent << "RedoSteps: " << this->Impl->RedoStack.size() << "\n";
   os << indent << "MaximumHistory: " << Internals::MaximumHistory << "\n";
+  os << indent << "FeatureSpace: " << this->Impl->FeatureSpace->Describe() << "\n";
 }

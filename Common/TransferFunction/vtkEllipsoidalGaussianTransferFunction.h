@@ -35,22 +35,53 @@
 #define vtkEllipsoidalGaussianTransferFunction_h
 
 #include "vtketfCommonTransferFunctionModule.h" // For export macro (named after LIBRARY_NAME)
-#include "vtkObject.h"
+#include "vtkDataObject.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
+class vtkETFFeatureSpace;
+class vtkInformation;
+class vtkInformationVector;
 namespace etf
 {
 class GaussianMixture;
 }
 
-class VTKETFCOMMONTRANSFERFUNCTION_EXPORT vtkEllipsoidalGaussianTransferFunction : public vtkObject
+class VTKETFCOMMONTRANSFERFUNCTION_EXPORT vtkEllipsoidalGaussianTransferFunction
+  : public vtkDataObject
 {
 public:
   static vtkEllipsoidalGaussianTransferFunction* New();
-  vtkTypeMacro(vtkEllipsoidalGaussianTransferFunction, vtkObject);
+  vtkTypeMacro(vtkEllipsoidalGaussianTransferFunction, vtkDataObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * A data object, as vtkPiecewiseFunction is: the set travels on the
+   * pipeline (the fit's output, an input model of the fit, the mapper's
+   * transfer function). Initialize() removes every ETF and clears the history
+   * (it is what the pipeline does to an output before re-executing).
+   * ShallowCopy and DeepCopy copy the ETFs and the feature space, not the history.
+   */
+  void Initialize() override;
+  void ShallowCopy(vtkDataObject* source) override;
+  void DeepCopy(vtkDataObject* source) override;
+  /** Retrieve a set from an information object (pipeline use). */
+  static vtkEllipsoidalGaussianTransferFunction* GetData(vtkInformation* info);
+  /** Retrieve a set from an information vector (pipeline use). */
+  static vtkEllipsoidalGaussianTransferFunction* GetData(vtkInformationVector* v, int i = 0);
+  ///@}
+
+  /**
+   * The feature space the ETFs live in (never null). Edits of it count as
+   * edits of the set (GetMTime includes it); it is saved in the JSON.
+   */
+  vtkETFFeatureSpace* GetFeatureSpace();
+  /** Copy a feature-space description into this set's (not undoable). */
+  void SetFeatureSpace(vtkETFFeatureSpace* space);
+  /** The set's MTime, including its feature space's. */
+  vtkMTimeType GetMTime() override;
 
   int GetNumberOfFunctions() const;
 
@@ -150,8 +181,8 @@ public:
   bool Load(const char* fileName);
   ///@}
 
-  /** Copy all ETFs (not the history) from another set; undoable. */
-  void DeepCopy(vtkEllipsoidalGaussianTransferFunction* other);
+  /** Copy all ETFs (not the history) from another set as one undoable edit. */
+  void CopyFunctions(vtkEllipsoidalGaussianTransferFunction* other);
 
 #ifndef __VTK_WRAP__
   /** Replace all ETFs by a fitted mixture: colours automatic, opacity = weight. */

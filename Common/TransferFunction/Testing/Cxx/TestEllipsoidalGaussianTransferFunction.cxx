@@ -211,7 +211,7 @@ void TestSubdivide()
     other->SetPeakOpacity(0, 0.6);
     other->SetColor(0, 0.2, 0.4, 0.6);
     other->SetLocked(0, true);
-    tf->DeepCopy(other);
+    tf->CopyFunctions(other);
   }
   const Eigen::Matrix2d parent = CovarianceOf(tf, 0);
   const int second = tf->Subdivide(0);
@@ -319,7 +319,7 @@ void RandomEdit(ETF* tf, std::mt19937& rng)
       other->AddFunctionFromRadii(rgb, 1.0, 0.5, 0.0, 0.25, rgb);
       if (rng() % 2)
       {
-        tf->DeepCopy(other);
+        tf->CopyFunctions(other);
       }
       else
       {
@@ -552,7 +552,7 @@ void TestBadInput()
       [&] { tf->AddFunctionFromComponent(-0.1, center, good); } },
     { "AddFunctionFromComponent not PD", [&] { tf->AddFunctionFromComponent(0.2, center, notPD); } },
     { "AssignAutomaticColors m too large", [&] { tf->AssignAutomaticColors(5); } },
-    { "DeepCopy null", [&] { tf->DeepCopy(nullptr); } },
+    { "CopyFunctions null", [&] { tf->CopyFunctions(nullptr); } },
     { "SetFromMixture 3D", [&] {
        etf::GaussianMixture mixture(3);
        etf::GaussianComponent component;
