@@ -1,6 +1,7 @@
 // Checks the ETF maximum over a feature box against brute force: a dense grid
 // over the box (interior and every edge) can never exceed the exact maximum,
 // and must come within the grid's provable resolution of it.
+#include "etfTestCheck.h"
 #include "BoxBound.h"
 #include "EllipseAlgebra.h"
 
@@ -11,16 +12,8 @@
 
 namespace
 {
-int failures = 0;
+using etf_test::Check;
 
-void Check(bool ok, const char* what, double value)
-{
-  if (!ok)
-  {
-    std::printf("FAIL: %s (value %.17g)\n", what, value);
-    ++failures;
-  }
-}
 
 double Q(const Eigen::Matrix2d& w, const Eigen::Vector2d& mu, double x, double y)
 {
@@ -132,11 +125,5 @@ int main()
   std::mt19937 rng(777);
   TestAgainstGrid(rng);
   TestSpecialCases();
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return 1;
-  }
-  std::printf("all box bound checks passed\n");
-  return 0;
+  return ETF_TEST_RESULT();
 }

@@ -1,5 +1,6 @@
 // Checks the ellipse <-> covariance algebra against independent references:
 // Eigen's iterative SelfAdjointEigenSolver, long double inverses and moment sums.
+#include "etfTestCheck.h"
 #include "EllipseAlgebra.h"
 
 #include <cmath>
@@ -8,17 +9,9 @@
 
 namespace
 {
-int failures = 0;
+using etf_test::Check;
 const double pi = 3.14159265358979323846;
 
-void Check(bool ok, const char* what, double value)
-{
-  if (!ok)
-  {
-    std::printf("FAIL: %s (value %.17g)\n", what, value);
-    ++failures;
-  }
-}
 
 double RelativeDifference(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b)
 {
@@ -265,11 +258,5 @@ int main()
   TestScaling(rng);
   TestSubdivision(rng);
   TestWhitening(rng);
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return 1;
-  }
-  std::printf("all ellipse algebra checks passed\n");
-  return 0;
+  return ETF_TEST_RESULT();
 }

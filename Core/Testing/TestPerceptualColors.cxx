@@ -1,5 +1,6 @@
 // Checks HSL -> RGB against textbook values and an independent formula
 // (the CSS Color 4 "f(n)" form), and the automatic colours' promises.
+#include "etfTestCheck.h"
 #include "PerceptualColors.h"
 
 #include <algorithm>
@@ -8,16 +9,8 @@
 
 namespace
 {
-int failures = 0;
+using etf_test::Check;
 
-void Check(bool ok, const char* what, double value)
-{
-  if (!ok)
-  {
-    std::printf("FAIL: %s (value %.17g)\n", what, value);
-    ++failures;
-  }
-}
 
 double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
 {
@@ -143,11 +136,5 @@ int main()
 {
   TestKnownValues();
   TestAutomaticColors();
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return 1;
-  }
-  std::printf("all colour checks passed\n");
-  return 0;
+  return ETF_TEST_RESULT();
 }

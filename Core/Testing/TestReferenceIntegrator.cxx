@@ -4,6 +4,7 @@
 // the colour of a single ETF is its own colour, and mixtures of ETFs are
 // checked against composite 5-point Gauss-Legendre quadrature of the colour
 // equation with the closed-form transmittance.
+#include "etfTestCheck.h"
 #include "ReferenceIntegrator.h"
 
 #include <cmath>
@@ -15,16 +16,8 @@
 
 namespace
 {
-int failures = 0;
+using etf_test::Check;
 
-void Check(bool ok, const char* what, double got, double expected)
-{
-  if (!ok)
-  {
-    std::printf("FAIL %s: got %.17g expected %.17g\n", what, got, expected);
-    ++failures;
-  }
-}
 
 void CheckRelative(const char* what, double got, double expected, double tolerance)
 {
@@ -387,11 +380,5 @@ int main()
   TestCurvedPath();
   TestNoNaN();
 
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return 1;
-  }
-  std::printf("all reference integrator checks passed\n");
-  return 0;
+  return ETF_TEST_RESULT();
 }

@@ -1,6 +1,7 @@
 // Checks the segment integral and erfcx against independent long double
 // references: adaptive Gauss-Legendre quadrature of the integrand itself, and
 // glibc's erfcl times expl (with the asymptotic series beyond its range).
+#include "etfTestCheck.h"
 #include "EllipseAlgebra.h"
 #include "SegmentIntegral.h"
 
@@ -13,17 +14,9 @@
 
 namespace
 {
-int failures = 0;
+using etf_test::Check;
 using Long = long double;
 
-void Check(bool ok, const char* what, double value)
-{
-  if (!ok)
-  {
-    std::printf("FAIL: %s (value %.17g)\n", what, value);
-    ++failures;
-  }
-}
 
 // ---- erfcx references -------------------------------------------------------
 Long ReferenceErfcx(Long x)
@@ -512,11 +505,5 @@ int main()
   TestScaledErfc();
   TestSegmentCases(rng);
   TestFloatVariant(rng);
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return 1;
-  }
-  std::printf("all segment integral checks passed\n");
-  return 0;
+  return ETF_TEST_RESULT();
 }
