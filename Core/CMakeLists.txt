@@ -7,6 +7,7 @@ set(core_sources
   ExpectationMaximization.cxx
   GaussianMixture.cxx
   GreedyMixtureFitter.cxx
+  OpacitySuggestion.cxx
   PerceptualColors.cxx
   ReferenceIntegrator.cxx
   SegmentIntegral.cxx)
@@ -18,6 +19,7 @@ set(core_headers
   GaussLegendre.h
   GaussianMixture.h
   GreedyMixtureFitter.h
+  OpacitySuggestion.h
   PerceptualColors.h
   ReferenceIntegrator.h
   SegmentIntegral.h)
