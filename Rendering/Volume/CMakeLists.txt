@@ -1,4 +1,5 @@
 set(classes
+  vtkETFComponentPreviews
   vtkEllipsoidalGaussianVolumeMapper)
 
 # GLSL kept in files and embedded as C strings at build time.
