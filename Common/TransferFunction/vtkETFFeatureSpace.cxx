@@ -39,6 +39,20 @@ int vtkETFFeatureSpace::GetModeFromString(const char* name)
 }
 
 //------------------------------------------------------------------------------
+void vtkETFFeatureSpace::SetMode(int mode)
+{
+  if (mode != VALUE_GRADIENT_MAGNITUDE && mode != TWO_FIELDS)
+  {
+    vtkErrorMacro(<< "SetMode: " << mode << " is not VALUE_GRADIENT_MAGNITUDE (0) or TWO_FIELDS (1)");
+    return;
+  }
+  if (this->Mode != mode)
+  {
+    this->Mode = mode;
+    this->Modified();
+  }
+}
+
 void vtkETFFeatureSpace::SetArrayName(int axis, const char* name)
 {
   if (!ValidAxis(axis))

@@ -39,8 +39,12 @@ public:
     TWO_FIELDS = 1
   };
 
-  /** The kind of feature space. Initial value VALUE_GRADIENT_MAGNITUDE. */
-  vtkSetClampMacro(Mode, int, VALUE_GRADIENT_MAGNITUDE, TWO_FIELDS);
+  /**
+   * The kind of feature space. Initial value VALUE_GRADIENT_MAGNITUDE. Another
+   * value is an error and is ignored (not clamped: a clamped mode would be a
+   * different feature space, silently).
+   */
+  void SetMode(int mode);
   /** The kind of feature space (VALUE_GRADIENT_MAGNITUDE or TWO_FIELDS). */
   vtkGetMacro(Mode, int);
   /** Set the mode to VALUE_GRADIENT_MAGNITUDE. */
