@@ -20,12 +20,14 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(VTKETF_BUILD_TESTING "Build the tests" ON)
 option(VTKETF_BUILD_APPS "Build etf-explore and the benchmarks" ON)
+# libFuzzer targets (IO/JSON/Testing/Fuzz); clang only: Scripts/run-fuzzer.sh.
+option(VTKETF_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # An explicit component list: without one, Debian's VTK fails on Qt5 files.
 # Every module linked anywhere in the project must be listed here.
 set(vtketf_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
   RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
   jsoncpp)
 # What the modules themselves need (vtketf-config.cmake asks for these).
@@ -33,7 +35,7 @@ set(vtketf_vtk_module_components ${vtketf_vtk_components})
 if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
   list(APPEND vtketf_vtk_components
     FiltersCore ImagingCore ImagingGeneral ImagingMath ImagingStatistics
-    IOCore IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering)
+    IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtketf_vtk_components}
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
@@ -66,6 +68,7 @@ add_subdirectory(Core)
 # VTK itself: vtk_module_build add_subdirectory()s each).
 set(vtketf_module_dirs
   Common/TransferFunction
+  IO/JSON
   Filters/Mixture
   Rendering/Volume
   Rendering/Reference)
@@ -107,7 +110,7 @@ if (VTKETF_WRAP_PYTHON)
     CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtketf"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     BUILD_STATIC        OFF)
-  set(vtketf_python_files __init__.py)
+  set(vtketf_python_files __init__.py arrays.py)
   foreach (file IN LISTS vtketf_python_files)
     configure_file("Wrapping/Python/vtketf/${file}"
       "${CMAKE_BINARY_DIR}/${vtketf_python_destination}/vtketf/${file}" COPYONLY)
@@ -148,4 +151,13 @@ if (VTKETF_BUILD_TESTING)
     endforeach ()
   endforeach ()
   add_subdirectory(Testing)
+endif ()
+
+if (VTKETF_BUILD_FUZZERS)
+  if (CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(IO/JSON/Testing/Fuzz)
+  else ()
+    message(WARNING "VTKETF_BUILD_FUZZERS needs clang (libFuzzer); "
+      "${CMAKE_CXX_COMPILER_ID} builds no fuzzer (Scripts/run-fuzzer.sh configures one)")
+  endif ()
 endif ()

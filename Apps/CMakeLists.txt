@@ -1,7 +1,7 @@
 # etf-explore: the main job (see the README).
 add_executable(etf-explore etf-explore.cxx etfHistogramPlot.cxx)
 target_link_libraries(etf-explore PRIVATE
-  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume
+  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFIOJSON
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 if (TARGET vtketf::ETFRenderingHeadless)

@@ -22,6 +22,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "vtkETFJSONWriter.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkGMMHistogramFilter.h"
 #include "vtkDataArray.h"
@@ -261,7 +262,9 @@ int main(int argc, char* argv[])
   writer->SetInputData(plot);
   writer->Write();
   const std::string jsonName = options.OutputPrefix + "-etf.json";
-  if (!functions->Save(jsonName.c_str()))
+  vtkNew<vtkETFJSONWriter> jsonWriter;
+  jsonWriter->SetFileName(jsonName.c_str());
+  if (!jsonWriter->WriteSet(functions))
   {
     return 1;
   }

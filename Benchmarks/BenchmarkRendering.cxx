@@ -17,6 +17,7 @@
 // over all pixels and RGBA channels at two of the views.
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkETFJSONReader.h"
 #include "vtkEllipsoidalGaussianReferenceRenderer.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
@@ -536,7 +537,10 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   Dataset fitted = datasets[0];
   fitted.Name = "engine-fitted-json";
   fitted.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
-  if (!text.empty() && fitted.Functions->FromJSON(text))
+  vtkNew<vtkETFJSONReader> reader;
+  reader->SetInputString(text);
+  reader->ReadFromInputStringOn();
+  if (!text.empty() && reader->ReadInto(fitted.Functions))
   {
     Skipping(bench, fitted, csv);
   }

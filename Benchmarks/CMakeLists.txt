@@ -11,7 +11,8 @@ target_link_libraries(BenchmarkFoundation PRIVATE
 # plot_rendering.py draws the curves. Needs an X display (xvfb-run).
 add_executable(BenchmarkRendering BenchmarkRendering.cxx)
 target_link_libraries(BenchmarkRendering PRIVATE
-  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFRenderingReference vtketf::Core
+  vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFRenderingReference vtketf::ETFIOJSON
+  vtketf::Core
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,70 +1,39 @@
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkETFEditHistory.h"
 #include "vtkETFFeatureSpace.h"
+#include "vtkETFSetState.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "EllipseAlgebra.h"
 #include "GaussianMixture.h"
 #include "PerceptualColors.h"
 
-#include "vtk_jsoncpp.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
-#include <fstream>
-#include <memory>
-#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkEllipsoidalGaussianTransferFunction);
 
 namespace
 {
+using Function = vtkETFFunctionState;
+using Functions = std::vector<Function>;
 constexpr double Pi = 3.14159265358979323846;
-const char* const FormatName = "vtketf-transfer-function";
-constexpr int FormatVersion = 1;
 
 double DegreesToRadians(double degrees)
 {
   return degrees * (Pi / 180.0);
 }
-
-/// One ETF as stored: plain values, so a snapshot is a plain copy.
-struct Function
-{
-  double Center[2] = { 0.0, 0.0 };
-  double Covariance[3] = { 1.0, 0.0, 1.0 }; // (Sigma00, Sigma01, Sigma11)
-  double PeakOpacity = 1.0;
-  double Color[3] = { 1.0, 1.0, 1.0 };
-  bool Visible = true;
-  bool Locked = false;
-  double Weight = 1.0;
-};
-
-bool operator==(const Function& a, const Function& b)
-{
-  return std::equal(a.Center, a.Center + 2, b.Center) &&
-    std::equal(a.Covariance, a.Covariance + 3, b.Covariance) && a.PeakOpacity == b.PeakOpacity &&
-    std::equal(a.Color, a.Color + 3, b.Color) && a.Visible == b.Visible && a.Locked == b.Locked &&
-    a.Weight == b.Weight;
-}
-
-/// Everything an edit can change; the undo history stores whole states (k is small).
-struct State
-{
-  std::vector<Function> Functions;
-  std::vector<std::string> FeatureNames;
-
-  bool operator==(const State& other) const
-  {
-    return this->Functions == other.Functions && this->FeatureNames == other.FeatureNames;
-  }
-};
 
 Eigen::Matrix2d ToMatrix(const double c[3])
 {
@@ -81,26 +50,37 @@ void FromMatrix(const Eigen::Matrix2d& m, double c[3])
   c[2] = m(1, 1);
 }
 
-bool AllFinite(const double* values, int n)
+/// The covariance of radii (r0, r1) at angle (radians), decided on the radii:
+/// (larger / smaller)^2 must not exceed the condition-number limit. Rounding
+/// the three entries moves the eigenvalues of an ellipse within ~1e-4 of the
+/// limit to either side of it; then the smaller radius is raised to 1.001 times
+/// the limit's, a change far below what the entries resolve there, so that a
+/// shape accepted in one orientation is accepted in all. With clampToLimit
+/// (edits that make no ETF thinner: Rotate, uniform Scale), a ratio just over
+/// the limit is clamped the same way rather than refused: the radii of an
+/// accepted covariance carry that same rounding.
+bool RadiiToCovariance(double r0, double r1, double angle, bool clampToLimit, double c[3])
 {
-  return std::all_of(values, values + n, [](double v) { return std::isfinite(v); });
-}
-
-/// Positive definite with some margin: a determinant that is zero to rounding
-/// would make Sigma^-1 meaningless.
-bool IsPositiveDefinite(const double c[3])
-{
-  if (!AllFinite(c, 3) || !(c[0] > 0.0) || !(c[2] > 0.0))
+  if (!(r0 > 0.0) || !(r1 > 0.0) || !std::isfinite(r0) || !std::isfinite(r1) ||
+    !std::isfinite(angle))
   {
     return false;
   }
-  const double det = c[0] * c[2] - c[1] * c[1];
-  return det > 1e-14 * c[0] * c[2];
-}
-
-bool IsUnitInterval(double v)
-{
-  return std::isfinite(v) && v >= 0.0 && v <= 1.0;
+  const double limit = vtkETFFunctionState::GetMaximumConditionNumber();
+  const double ratio = std::max(r0, r1) / std::min(r0, r1);
+  if (!(ratio * ratio <= limit) && !(clampToLimit && ratio * ratio <= 1.01 * limit))
+  {
+    return false;
+  }
+  FromMatrix(etf::CovarianceFromRadii(Eigen::Vector2d(r0, r1), angle), c);
+  if (vtkETFFunctionState::IsCovarianceValid(c))
+  {
+    return true;
+  }
+  const double smallest = 1.001 * std::max(r0, r1) / std::sqrt(limit);
+  (r0 < r1 ? r0 : r1) = std::max(std::min(r0, r1), smallest);
+  FromMatrix(etf::CovarianceFromRadii(Eigen::Vector2d(r0, r1), angle), c);
+  return vtkETFFunctionState::IsCovarianceValid(c);
 }
 
 /// Validates the inputs of an Add; the opacity is clamped to [0, 1].
@@ -112,45 +92,16 @@ bool MakeFunction(const double center[2], const double covariance[3], double pea
     error = "null argument";
     return false;
   }
-  if (!AllFinite(center, 2))
-  {
-    error = "non-finite center";
-    return false;
-  }
-  if (!IsPositiveDefinite(covariance))
-  {
-    std::ostringstream message;
-    message << "covariance (" << covariance[0] << ", " << covariance[1] << ", " << covariance[2]
-            << ") is not positive definite";
-    error = message.str();
-    return false;
-  }
   if (std::isnan(peakOpacity))
   {
     error = "peak opacity is NaN";
-    return false;
-  }
-  if (!std::all_of(color, color + 3, IsUnitInterval))
-  {
-    error = "colour components must lie in [0, 1]";
     return false;
   }
   std::copy_n(center, 2, f.Center);
   std::copy_n(covariance, 3, f.Covariance);
   f.PeakOpacity = std::min(std::max(peakOpacity, 0.0), 1.0);
   std::copy_n(color, 3, f.Color);
-  return true;
-}
-
-/// exp(-d^T Sigma^-1 d / 2) with the explicit 2x2 inverse.
-double GaussianFalloff(const Function& f, const double x[2])
-{
-  const double dx = x[0] - f.Center[0];
-  const double dy = x[1] - f.Center[1];
-  const double* c = f.Covariance;
-  const double det = c[0] * c[2] - c[1] * c[1];
-  const double mahalanobis2 = (c[2] * dx * dx - 2.0 * c[1] * dx * dy + c[0] * dy * dy) / det;
-  return std::exp(-0.5 * mahalanobis2);
+  return f.IsValid(&error);
 }
 
 /// -ln(1 - alpha), with alpha clamped to 1 - 1e-6 so a peak opacity of 1 still
@@ -161,175 +112,72 @@ double PeakExtinction(double peakOpacity)
   return -std::log1p(-alpha);
 }
 
-// ---- JSON helpers ------------------------------------------------------------
-
-bool ReadNumberArray(const Json::Value& value, int n, double* out, std::string& error,
-  const std::string& what)
+vtkSmartPointer<vtkETFFeatureSpace> CopyOf(vtkETFFeatureSpace* space)
 {
-  if (!value.isArray() || static_cast<int>(value.size()) != n)
-  {
-    error = what + " must be an array of " + std::to_string(n) + " numbers";
-    return false;
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    const Json::Value& item = value[i];
-    if (!item.isNumeric() || item.isBool())
-    {
-      error = what + " must contain numbers only";
-      return false;
-    }
-    out[i] = item.asDouble();
-    if (!std::isfinite(out[i]))
-    {
-      error = what + " contains a non-finite number";
-      return false;
-    }
-  }
-  return true;
-}
-
-bool ReadFunction(const Json::Value& object, Function& f, std::string& error)
-{
-  if (!object.isObject())
-  {
-    error = "each entry of \"functions\" must be an object";
-    return false;
-  }
-  for (const char* key : { "center", "covariance", "peakOpacity", "color", "visible" })
-  {
-    if (!object.isMember(key))
-    {
-      error = std::string("missing field \"") + key + "\"";
-      return false;
-    }
-  }
-  if (!ReadNumberArray(object["center"], 2, f.Center, error, "\"center\"") ||
-    !ReadNumberArray(object["covariance"], 3, f.Covariance, error, "\"covariance\"") ||
-    !ReadNumberArray(object["color"], 3, f.Color, error, "\"color\""))
-  {
-    return false;
-  }
-  if (!IsPositiveDefinite(f.Covariance))
-  {
-    error = "\"covariance\" is not positive definite";
-    return false;
-  }
-  if (!std::all_of(f.Color, f.Color + 3, IsUnitInterval))
-  {
-    error = "\"color\" components must lie in [0, 1]";
-    return false;
-  }
-  double scalars[2] = { 0.0, 1.0 }; // peakOpacity, weight
-  const Json::Value& opacity = object["peakOpacity"];
-  if (!opacity.isNumeric() || opacity.isBool() || !IsUnitInterval(opacity.asDouble()))
-  {
-    error = "\"peakOpacity\" must be a number in [0, 1]";
-    return false;
-  }
-  scalars[0] = opacity.asDouble();
-  if (object.isMember("weight"))
-  {
-    const Json::Value& weight = object["weight"];
-    if (!weight.isNumeric() || weight.isBool() || !std::isfinite(weight.asDouble()) ||
-      weight.asDouble() < 0.0)
-    {
-      error = "\"weight\" must be a non-negative number";
-      return false;
-    }
-    scalars[1] = weight.asDouble();
-  }
-  if (!object["visible"].isBool() || (object.isMember("locked") && !object["locked"].isBool()))
-  {
-    error = "\"visible\" and \"locked\" must be booleans";
-    return false;
-  }
-  f.PeakOpacity = scalars[0];
-  f.Weight = scalars[1];
-  f.Visible = object["visible"].asBool();
-  f.Locked = object.get("locked", false).asBool();
-  return true;
-}
-
-bool ParseState(const std::string& text, State& state, std::string& error)
-{
-  Json::CharReaderBuilder builder;
-  Json::CharReaderBuilder::strictMode(&builder.settings_);
-  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
-  Json::Value root;
-  std::string parseErrors;
-  if (!reader->parse(text.data(), text.data() + text.size(), &root, &parseErrors))
-  {
-    error = "invalid JSON: " + parseErrors;
-    return false;
-  }
-  if (!root.isObject() || !root["format"].isString() || root["format"].asString() != FormatName)
-  {
-    error = std::string("not a \"") + FormatName + "\" document";
-    return false;
-  }
-  if (!root["version"].isInt() || root["version"].asInt() != FormatVersion)
-  {
-    error = "unsupported version (this reader knows version " + std::to_string(FormatVersion) + ")";
-    return false;
-  }
-  if (root.isMember("featureNames"))
-  {
-    const Json::Value& names = root["featureNames"];
-    if (!names.isArray())
-    {
-      error = "\"featureNames\" must be an array of strings";
-      return false;
-    }
-    for (const Json::Value& name : names)
-    {
-      if (!name.isString())
-      {
-        error = "\"featureNames\" must be an array of strings";
-        return false;
-      }
-      state.FeatureNames.push_back(name.asString());
-    }
-  }
-  const Json::Value& functions = root["functions"];
-  if (!functions.isArray())
-  {
-    error = "\"functions\" must be an array";
-    return false;
-  }
-  for (Json::ArrayIndex j = 0; j < functions.size(); ++j)
-  {
-    Function f;
-    if (!ReadFunction(functions[j], f, error))
-    {
-      error = "function " + std::to_string(j) + ": " + error;
-      return false;
-    }
-    state.Functions.push_back(f);
-  }
-  return true;
-}
-
-Json::Value NumberArray(const double* values, int n)
-{
-  Json::Value array(Json::arrayValue);
-  for (int i = 0; i < n; ++i)
-  {
-    array.append(values[i]);
-  }
-  return array;
+  auto copy = vtkSmartPointer<vtkETFFeatureSpace>::New();
+  copy->DeepCopy(space);
+  return copy;
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 struct vtkEllipsoidalGaussianTransferFunction::Internals
 {
-  static constexpr std::size_t MaximumHistory = 256;
+  using Self = vtkEllipsoidalGaussianTransferFunction;
 
-  State Current;
-  std::deque<State> UndoStack;
-  std::deque<State> RedoStack;
+  Functions Current;
   vtkNew<vtkETFFeatureSpace> FeatureSpace;
+  vtkSmartPointer<vtkETFEditHistory> History = vtkSmartPointer<vtkETFEditHistory>::New();
+  unsigned long FeatureSpaceObserver = 0;
+  // Set while the set itself changes its feature space, so that the one
+  // ModifiedEvent of the edit is the set's own.
+  bool ChangingFeatureSpace = false;
+  // Storage behind the pointer-returning getters (one per getter, so that
+  // GetCenter and GetColor results do not overwrite each other).
+  double CenterScratch[2] = { 0.0, 0.0 };
+  double CovarianceScratch[3] = { 0.0, 0.0, 0.0 };
+  double RadiiScratch[2] = { 0.0, 0.0 };
+  double ColorScratch[3] = { 0.0, 0.0, 0.0 };
+  double WhiteningScratch[4] = { 0.0, 0.0, 0.0, 0.0 };
+
+  void CopyFeatureSpace(vtkETFFeatureSpace* space)
+  {
+    this->ChangingFeatureSpace = true;
+    this->FeatureSpace->DeepCopy(space);
+    this->ChangingFeatureSpace = false;
+  }
+
+  /// The one place where an edit changes the state: the previous state goes
+  /// to the history, then one Modified. A candidate equal to the current
+  /// state is a no-op (no history step, no event). space null: unchanged.
+  void Commit(Self* self, Functions candidate, vtkETFFeatureSpace* space, const char* label)
+  {
+    const bool sameSpace = !space || space->IsEqual(this->FeatureSpace);
+    if (sameSpace && candidate == this->Current)
+    {
+      return;
+    }
+    auto before = std::make_shared<vtkETFSetState>();
+    before->Functions = std::move(this->Current);
+    before->FeatureSpace = CopyOf(this->FeatureSpace);
+    this->Current = std::move(candidate);
+    if (!sameSpace)
+    {
+      this->CopyFeatureSpace(space);
+    }
+    this->History->Record(before, label);
+    self->Modified();
+  }
+
+  void Restore(Self* self, const vtkETFSetState& state)
+  {
+    this->Current = state.Functions;
+    if (state.FeatureSpace)
+    {
+      this->CopyFeatureSpace(state.FeatureSpace);
+    }
+    self->Modified();
+  }
 };
 
 // Errors from const accessors: vtkErrorMacro handles a const this.
@@ -345,45 +193,29 @@ struct vtkEllipsoidalGaussianTransferFunction::Internals
 vtkEllipsoidalGaussianTransferFunction::vtkEllipsoidalGaussianTransferFunction()
   : Impl(new Internals)
 {
+  // Changes made through GetFeatureSpace() are edits of the set too.
+  this->Impl->FeatureSpaceObserver = this->Impl->FeatureSpace->AddObserver(
+    vtkCommand::ModifiedEvent, this, &vtkEllipsoidalGaussianTransferFunction::FeatureSpaceModified);
 }
 
-vtkEllipsoidalGaussianTransferFunction::~vtkEllipsoidalGaussianTransferFunction() = default;
+vtkEllipsoidalGaussianTransferFunction::~vtkEllipsoidalGaussianTransferFunction()
+{
+  // Whoever still holds the feature space must not call back into a dead set.
+  this->Impl->FeatureSpace->RemoveObserver(this->Impl->FeatureSpaceObserver);
+}
 
-//------------------------------------------------------------------------------
-// The one place where state changes: snapshot, swap, Modified. A candidate
-// equal to the current state is a no-op (no history entry, no Modified).
-namespace
+void vtkEllipsoidalGaussianTransferFunction::FeatureSpaceModified(vtkObject*, unsigned long, void*)
 {
-void CommitState(State& current, State candidate, std::deque<State>& undo, std::deque<State>& redo,
-  std::size_t maximumHistory)
-{
-  undo.push_back(std::move(current));
-  if (undo.size() > maximumHistory)
+  if (!this->Impl->ChangingFeatureSpace)
   {
-    undo.pop_front();
+    this->Modified();
   }
-  redo.clear();
-  current = std::move(candidate);
-}
 }
 
 int vtkEllipsoidalGaussianTransferFunction::GetNumberOfFunctions() const
 {
-  return static_cast<int>(this->Impl->Current.Functions.size());
+  return static_cast<int>(this->Impl->Current.size());
 }
-
-//------------------------------------------------------------------------------
-// Every edit builds a candidate state and hands it to this commit.
-#define etfCommit(candidate)                                                                       \
-  do                                                                                               \
-  {                                                                                                \
-    if (!((candidate) == this->Impl->Current))                                                     \
-    {                                                                                              \
-      CommitState(this->Impl->Current, std::move(candidate), this->Impl->UndoStack,                \
-        this->Impl->RedoStack, Internals::MaximumHistory);                                         \
-      this->Modified();                                                                            \
-    }                                                                                              \
-  } while (false)
 
 //------------------------------------------------------------------------------
 int vtkEllipsoidalGaussianTransferFunction::AddFunction(
@@ -396,9 +228,9 @@ int vtkEllipsoidalGaussianTransferFunction::AddFunction(
     vtkErrorMacro(<< "AddFunction: " << error);
     return -1;
   }
-  State candidate = this->Impl->Current;
-  candidate.Functions.push_back(f);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate.push_back(f);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Add");
   return this->GetNumberOfFunctions() - 1;
 }
 
@@ -406,16 +238,16 @@ int vtkEllipsoidalGaussianTransferFunction::AddFunctionFromRadii(const double ce
   double majorRadius, double minorRadius, double angleDegrees, double peakOpacity,
   const double color[3])
 {
-  if (!std::isfinite(majorRadius) || !std::isfinite(minorRadius) || !std::isfinite(angleDegrees) ||
-    majorRadius <= 0.0 || minorRadius <= 0.0)
+  double covariance[3];
+  if (!RadiiToCovariance(
+        majorRadius, minorRadius, DegreesToRadians(angleDegrees), false, covariance))
   {
-    vtkErrorMacro(<< "AddFunctionFromRadii: radii must be positive and finite, angle finite");
+    vtkErrorMacro(<< "AddFunctionFromRadii: radii (" << majorRadius << ", " << minorRadius
+                  << ") must be positive and finite with a squared ratio of at most "
+                  << vtkETFFunctionState::GetMaximumConditionNumber()
+                  << " and representable squares; the angle must be finite");
     return -1;
   }
-  const Eigen::Matrix2d sigma = etf::CovarianceFromRadii(
-    Eigen::Vector2d(majorRadius, minorRadius), DegreesToRadians(angleDegrees));
-  double covariance[3];
-  FromMatrix(sigma, covariance);
   return this->AddFunction(center, covariance, peakOpacity, color);
 }
 
@@ -431,61 +263,77 @@ int vtkEllipsoidalGaussianTransferFunction::AddFunctionFromComponent(
   const int k = this->GetNumberOfFunctions() + 1;
   const std::array<double, 3> rgb = etf::AutomaticColor(k - 1, k, 1);
   Function f;
+  f.Weight = weight;
   std::string error;
   if (!MakeFunction(mean, covariance, std::min(weight, 1.0), rgb.data(), f, error))
   {
     vtkErrorMacro(<< "AddFunctionFromComponent: " << error);
     return -1;
   }
-  f.Weight = weight;
-  State candidate = this->Impl->Current;
-  candidate.Functions.push_back(f);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate.push_back(f);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Add component");
   return this->GetNumberOfFunctions() - 1;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::RemoveFunction(int index)
 {
   etfIndexCheck(index, return );
-  State candidate = this->Impl->Current;
-  candidate.Functions.erase(candidate.Functions.begin() + index);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate.erase(candidate.begin() + index);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Remove");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::RemoveAllFunctions()
 {
-  State candidate = this->Impl->Current;
-  candidate.Functions.clear();
-  etfCommit(candidate);
+  this->Impl->Commit(this, Functions(), nullptr, "Remove all");
 }
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianTransferFunction::GetCenter(int index, double center[2]) const
 {
   etfIndexCheck(index, center[0] = center[1] = 0.0; return );
-  std::copy_n(this->Impl->Current.Functions[index].Center, 2, center);
+  std::copy_n(this->Impl->Current[index].Center, 2, center);
+}
+
+double* vtkEllipsoidalGaussianTransferFunction::GetCenter(int index)
+{
+  this->GetCenter(index, this->Impl->CenterScratch);
+  return this->Impl->CenterScratch;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::GetCovariance(int index, double covariance[3]) const
 {
   etfIndexCheck(index, std::fill_n(covariance, 3, 0.0); return );
-  std::copy_n(this->Impl->Current.Functions[index].Covariance, 3, covariance);
+  std::copy_n(this->Impl->Current[index].Covariance, 3, covariance);
+}
+
+double* vtkEllipsoidalGaussianTransferFunction::GetCovariance(int index)
+{
+  this->GetCovariance(index, this->Impl->CovarianceScratch);
+  return this->Impl->CovarianceScratch;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::GetRadii(int index, double radii[2]) const
 {
   etfIndexCheck(index, radii[0] = radii[1] = 0.0; return );
-  const Function& f = this->Impl->Current.Functions[index];
+  const Function& f = this->Impl->Current[index];
   const etf::Ellipse e =
     etf::EllipseFromCovariance(Eigen::Vector2d(f.Center[0], f.Center[1]), ToMatrix(f.Covariance));
   radii[0] = e.Radii[0];
   radii[1] = e.Radii[1];
 }
 
+double* vtkEllipsoidalGaussianTransferFunction::GetRadii(int index)
+{
+  this->GetRadii(index, this->Impl->RadiiScratch);
+  return this->Impl->RadiiScratch;
+}
+
 double vtkEllipsoidalGaussianTransferFunction::GetAngle(int index) const
 {
   etfIndexCheck(index, return 0.0);
-  const Function& f = this->Impl->Current.Functions[index];
+  const Function& f = this->Impl->Current[index];
   const etf::Ellipse e =
     etf::EllipseFromCovariance(Eigen::Vector2d(f.Center[0], f.Center[1]), ToMatrix(f.Covariance));
   return e.Angle * (180.0 / Pi);
@@ -494,38 +342,44 @@ double vtkEllipsoidalGaussianTransferFunction::GetAngle(int index) const
 double vtkEllipsoidalGaussianTransferFunction::GetPeakOpacity(int index) const
 {
   etfIndexCheck(index, return 0.0);
-  return this->Impl->Current.Functions[index].PeakOpacity;
+  return this->Impl->Current[index].PeakOpacity;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::GetColor(int index, double color[3]) const
 {
   etfIndexCheck(index, std::fill_n(color, 3, 0.0); return );
-  std::copy_n(this->Impl->Current.Functions[index].Color, 3, color);
+  std::copy_n(this->Impl->Current[index].Color, 3, color);
+}
+
+double* vtkEllipsoidalGaussianTransferFunction::GetColor(int index)
+{
+  this->GetColor(index, this->Impl->ColorScratch);
+  return this->Impl->ColorScratch;
 }
 
 bool vtkEllipsoidalGaussianTransferFunction::GetVisibility(int index) const
 {
   etfIndexCheck(index, return false);
-  return this->Impl->Current.Functions[index].Visible;
+  return this->Impl->Current[index].Visible;
 }
 
 bool vtkEllipsoidalGaussianTransferFunction::GetLocked(int index) const
 {
   etfIndexCheck(index, return false);
-  return this->Impl->Current.Functions[index].Locked;
+  return this->Impl->Current[index].Locked;
 }
 
 double vtkEllipsoidalGaussianTransferFunction::GetWeight(int index) const
 {
   etfIndexCheck(index, return 0.0);
-  return this->Impl->Current.Functions[index].Weight;
+  return this->Impl->Current[index].Weight;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::GetWhitening(int index, double whitening[4]) const
 {
   etfIndexCheck(index, std::fill_n(whitening, 4, 0.0); return );
   Eigen::Matrix2d w;
-  if (!etf::WhiteningMatrix(ToMatrix(this->Impl->Current.Functions[index].Covariance), w))
+  if (!etf::WhiteningMatrix(ToMatrix(this->Impl->Current[index].Covariance), w))
   {
     // Stored covariances are validated, so this means the algebra disagrees with
     // our positive definiteness test: report rather than hand out garbage.
@@ -539,25 +393,50 @@ void vtkEllipsoidalGaussianTransferFunction::GetWhitening(int index, double whit
   whitening[3] = w(1, 1);
 }
 
-void vtkEllipsoidalGaussianTransferFunction::SetFeatureNames(const char* first, const char* second)
+double* vtkEllipsoidalGaussianTransferFunction::GetWhitening(int index)
 {
-  State candidate = this->Impl->Current;
-  candidate.FeatureNames.clear();
-  if (first || second)
-  {
-    candidate.FeatureNames = { first ? first : "", second ? second : "" };
-  }
-  etfCommit(candidate);
+  this->GetWhitening(index, this->Impl->WhiteningScratch);
+  return this->Impl->WhiteningScratch;
 }
 
-const char* vtkEllipsoidalGaussianTransferFunction::GetFeatureName(int axis) const
+void vtkEllipsoidalGaussianTransferFunction::GetFunctionTable(vtkTable* table) const
 {
-  const std::vector<std::string>& names = this->Impl->Current.FeatureNames;
-  if (axis < 0 || axis >= static_cast<int>(names.size()))
+  if (!table)
   {
-    return nullptr;
+    vtkErrorMacro(<< "GetFunctionTable: null table");
+    return;
   }
-  return names[axis].c_str();
+  auto column = [table](const char* name, int components) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    table->AddColumn(array);
+    return array.GetPointer();
+  };
+  auto flag = [table](const char* name) {
+    vtkNew<vtkUnsignedCharArray> array;
+    array->SetName(name);
+    table->AddColumn(array);
+    return array.GetPointer();
+  };
+  table->Initialize();
+  vtkDoubleArray* centers = column("Center", 2);
+  vtkDoubleArray* covariances = column("Covariance", 3);
+  vtkDoubleArray* colors = column("Color", 3);
+  vtkDoubleArray* opacities = column("PeakOpacity", 1);
+  vtkDoubleArray* weights = column("Weight", 1);
+  vtkUnsignedCharArray* visible = flag("Visible");
+  vtkUnsignedCharArray* locked = flag("Locked");
+  for (const Function& f : this->Impl->Current)
+  {
+    centers->InsertNextTypedTuple(f.Center);
+    covariances->InsertNextTypedTuple(f.Covariance);
+    colors->InsertNextTypedTuple(f.Color);
+    opacities->InsertNextValue(f.PeakOpacity);
+    weights->InsertNextValue(f.Weight);
+    visible->InsertNextValue(f.Visible ? 1 : 0);
+    locked->InsertNextValue(f.Locked ? 1 : 0);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -569,16 +448,16 @@ void vtkEllipsoidalGaussianTransferFunction::SetCenter(int index, double x, doub
     vtkErrorMacro(<< "SetCenter: non-finite center");
     return;
   }
-  State candidate = this->Impl->Current;
-  candidate.Functions[index].Center[0] = x;
-  candidate.Functions[index].Center[1] = y;
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate[index].Center[0] = x;
+  candidate[index].Center[1] = y;
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Move");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::Translate(int index, double dx, double dy)
 {
   etfIndexCheck(index, return );
-  const Function& f = this->Impl->Current.Functions[index];
+  const Function& f = this->Impl->Current[index];
   const double x = f.Center[0] + dx;
   const double y = f.Center[1] + dy;
   if (!std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(x) || !std::isfinite(y))
@@ -592,14 +471,16 @@ void vtkEllipsoidalGaussianTransferFunction::Translate(int index, double dx, dou
 void vtkEllipsoidalGaussianTransferFunction::SetCovariance(int index, const double covariance[3])
 {
   etfIndexCheck(index, return );
-  if (!covariance || !IsPositiveDefinite(covariance))
+  if (!covariance || !vtkETFFunctionState::IsCovarianceValid(covariance))
   {
-    vtkErrorMacro(<< "SetCovariance: covariance is missing or not positive definite");
+    vtkErrorMacro(<< "SetCovariance: covariance is missing, or not positive definite with a "
+                     "condition number of at most "
+                  << vtkETFFunctionState::GetMaximumConditionNumber());
     return;
   }
-  State candidate = this->Impl->Current;
-  std::copy_n(covariance, 3, candidate.Functions[index].Covariance);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  std::copy_n(covariance, 3, candidate[index].Covariance);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Reshape");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::Rotate(int index, double angleDegrees)
@@ -614,11 +495,20 @@ void vtkEllipsoidalGaussianTransferFunction::Rotate(int index, double angleDegre
   {
     return;
   }
+  // Through the radii, so the shape (and with it the acceptance) is kept
+  // exactly: R Sigma R^T would round a thin ellipse's minor variance anew.
+  const etf::Ellipse e = etf::EllipseFromCovariance(
+    Eigen::Vector2d::Zero(), ToMatrix(this->Impl->Current[index].Covariance));
   double covariance[3];
-  FromMatrix(etf::RotateCovariance(ToMatrix(this->Impl->Current.Functions[index].Covariance),
-               DegreesToRadians(angleDegrees)),
-    covariance);
-  this->SetCovariance(index, covariance);
+  if (!RadiiToCovariance(
+        e.Radii[0], e.Radii[1], e.Angle + DegreesToRadians(angleDegrees), true, covariance))
+  {
+    vtkErrorMacro(<< "Rotate: the rotated covariance of ETF " << index << " is not valid");
+    return;
+  }
+  Functions candidate = this->Impl->Current;
+  std::copy_n(covariance, 3, candidate[index].Covariance);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Rotate");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::Scale(int index, double majorFactor, double minorFactor)
@@ -635,22 +525,26 @@ void vtkEllipsoidalGaussianTransferFunction::Scale(int index, double majorFactor
   {
     return;
   }
+  const etf::Ellipse e = etf::EllipseFromCovariance(
+    Eigen::Vector2d::Zero(), ToMatrix(this->Impl->Current[index].Covariance));
+  // A scaling that makes the ellipse no thinner is kept within the limit, as Rotate.
   double covariance[3];
-  FromMatrix(etf::ScaleCovariance(ToMatrix(this->Impl->Current.Functions[index].Covariance),
-               Eigen::Vector2d(majorFactor, minorFactor)),
-    covariance);
-  if (!IsPositiveDefinite(covariance))
+  if (!RadiiToCovariance(e.Radii[0] * majorFactor, e.Radii[1] * minorFactor, e.Angle,
+        minorFactor >= majorFactor, covariance))
   {
-    vtkErrorMacro(<< "Scale: the scaled covariance would not be positive definite");
+    vtkErrorMacro(<< "Scale: the scaled covariance would not be positive definite within the "
+                     "condition-number limit");
     return;
   }
-  this->SetCovariance(index, covariance);
+  Functions candidate = this->Impl->Current;
+  std::copy_n(covariance, 3, candidate[index].Covariance);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Scale");
 }
 
 int vtkEllipsoidalGaussianTransferFunction::Subdivide(int index)
 {
   etfIndexCheck(index, return -1);
-  const Function& parent = this->Impl->Current.Functions[index];
+  const Function& parent = this->Impl->Current[index];
   const auto children = etf::SubdivideAlongMajorAxis(
     Eigen::Vector2d(parent.Center[0], parent.Center[1]), ToMatrix(parent.Covariance));
   // Children inherit opacity, colour, visibility and locked; they share the weight.
@@ -663,31 +557,32 @@ int vtkEllipsoidalGaussianTransferFunction::Subdivide(int index)
   second.Center[0] = children.second.first[0];
   second.Center[1] = children.second.first[1];
   FromMatrix(children.second.second, second.Covariance);
-  if (!AllFinite(first.Center, 2) || !AllFinite(second.Center, 2) ||
-    !IsPositiveDefinite(first.Covariance) || !IsPositiveDefinite(second.Covariance))
+  if (!first.IsValid() || !second.IsValid())
   {
     vtkErrorMacro(<< "Subdivide: ETF " << index << " is too thin to subdivide");
     return -1;
   }
-  State candidate = this->Impl->Current;
-  candidate.Functions[index] = first;
-  candidate.Functions.insert(candidate.Functions.begin() + index + 1, second);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate[index] = first;
+  candidate.insert(candidate.begin() + index + 1, second);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Subdivide");
   return index + 1;
 }
 
 void vtkEllipsoidalGaussianTransferFunction::SetColor(int index, double r, double g, double b)
 {
   etfIndexCheck(index, return );
-  const double rgb[3] = { r, g, b };
-  if (!std::all_of(rgb, rgb + 3, IsUnitInterval))
+  Functions candidate = this->Impl->Current;
+  Function& f = candidate[index];
+  f.Color[0] = r;
+  f.Color[1] = g;
+  f.Color[2] = b;
+  if (!f.IsValid())
   {
     vtkErrorMacro(<< "SetColor: components must lie in [0, 1], got " << r << ", " << g << ", " << b);
     return;
   }
-  State candidate = this->Impl->Current;
-  std::copy_n(rgb, 3, candidate.Functions[index].Color);
-  etfCommit(candidate);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Recolour");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::SetPeakOpacity(int index, double opacity)
@@ -698,25 +593,25 @@ void vtkEllipsoidalGaussianTransferFunction::SetPeakOpacity(int index, double op
     vtkErrorMacro(<< "SetPeakOpacity: opacity is NaN");
     return;
   }
-  State candidate = this->Impl->Current;
-  candidate.Functions[index].PeakOpacity = std::min(std::max(opacity, 0.0), 1.0);
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate[index].PeakOpacity = std::min(std::max(opacity, 0.0), 1.0);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Opacity");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::SetVisibility(int index, bool visible)
 {
   etfIndexCheck(index, return );
-  State candidate = this->Impl->Current;
-  candidate.Functions[index].Visible = visible;
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate[index].Visible = visible;
+  this->Impl->Commit(this, std::move(candidate), nullptr, visible ? "Show" : "Hide");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::SetLocked(int index, bool locked)
 {
   etfIndexCheck(index, return );
-  State candidate = this->Impl->Current;
-  candidate.Functions[index].Locked = locked;
-  etfCommit(candidate);
+  Functions candidate = this->Impl->Current;
+  candidate[index].Locked = locked;
+  this->Impl->Commit(this, std::move(candidate), nullptr, locked ? "Lock" : "Unlock");
 }
 
 void vtkEllipsoidalGaussianTransferFunction::AssignAutomaticColors(int m)
@@ -727,80 +622,149 @@ void vtkEllipsoidalGaussianTransferFunction::AssignAutomaticColors(int m)
     vtkErrorMacro(<< "AssignAutomaticColors: m = " << m << " must lie in [0, " << k << "]");
     return;
   }
-  State candidate = this->Impl->Current;
+  Functions candidate = this->Impl->Current;
   for (int j = 0; j < k; ++j)
   {
     const std::array<double, 3> rgb = etf::AutomaticColor(j, k, m);
-    std::copy(rgb.begin(), rgb.end(), candidate.Functions[j].Color);
+    std::copy(rgb.begin(), rgb.end(), candidate[j].Color);
   }
-  etfCommit(candidate);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Automatic colours");
+}
+
+void vtkEllipsoidalGaussianTransferFunction::CopyFunctions(
+  vtkEllipsoidalGaussianTransferFunction* other)
+{
+  if (!other)
+  {
+    vtkErrorMacro(<< "CopyFunctions: null source");
+    return;
+  }
+  this->Impl->Commit(this, other->Impl->Current, nullptr, "Copy");
 }
 
 //------------------------------------------------------------------------------
+vtkETFEditHistory* vtkEllipsoidalGaussianTransferFunction::GetEditHistory()
+{
+  return this->Impl->History;
+}
+
+void vtkEllipsoidalGaussianTransferFunction::SetEditHistory(vtkETFEditHistory* history)
+{
+  if (!history)
+  {
+    vtkErrorMacro(<< "SetEditHistory: null history");
+    return;
+  }
+  // The history is not part of the data: no Modified.
+  this->Impl->History = history;
+}
+
+void vtkEllipsoidalGaussianTransferFunction::BeginEdit(const char* label)
+{
+  this->Impl->History->BeginStep(label ? label : "Edit");
+}
+
+void vtkEllipsoidalGaussianTransferFunction::EndEdit()
+{
+  if (!this->Impl->History->EndStep(this->GetState()))
+  {
+    vtkErrorMacro(<< "EndEdit: no BeginEdit to end");
+  }
+}
+
 bool vtkEllipsoidalGaussianTransferFunction::Undo()
 {
-  Internals& impl = *this->Impl;
-  if (impl.UndoStack.empty())
+  if (this->Impl->History->GetStepDepth() > 0)
+  {
+    vtkErrorMacro(<< "Undo: an edit is open (BeginEdit without EndEdit)");
+    return false;
+  }
+  const auto state = this->Impl->History->Undo(this->GetState());
+  if (!state)
   {
     return false;
   }
-  impl.RedoStack.push_back(std::move(impl.Current));
-  impl.Current = std::move(impl.UndoStack.back());
-  impl.UndoStack.pop_back();
-  this->Modified();
+  this->Impl->Restore(this, *state);
   return true;
 }
 
 bool vtkEllipsoidalGaussianTransferFunction::Redo()
 {
-  Internals& impl = *this->Impl;
-  if (impl.RedoStack.empty())
+  if (this->Impl->History->GetStepDepth() > 0)
+  {
+    vtkErrorMacro(<< "Redo: an edit is open (BeginEdit without EndEdit)");
+    return false;
+  }
+  const auto state = this->Impl->History->Redo(this->GetState());
+  if (!state)
   {
     return false;
   }
-  impl.UndoStack.push_back(std::move(impl.Current));
-  impl.Current = std::move(impl.RedoStack.back());
-  impl.RedoStack.pop_back();
-  this->Modified();
+  this->Impl->Restore(this, *state);
   return true;
 }
 
-bool vtkEllipsoidalGaussianTransferFunction::CanUndo() const
+bool vtkEllipsoidalGaussianTransferFunction::CanUndo()
 {
-  return !this->Impl->UndoStack.empty();
+  return this->Impl->History->CanUndo();
 }
 
-bool vtkEllipsoidalGaussianTransferFunction::CanRedo() const
+bool vtkEllipsoidalGaussianTransferFunction::CanRedo()
 {
-  return !this->Impl->RedoStack.empty();
-}
-
-int vtkEllipsoidalGaussianTransferFunction::GetNumberOfUndoSteps() const
-{
-  return static_cast<int>(this->Impl->UndoStack.size());
-}
-
-int vtkEllipsoidalGaussianTransferFunction::GetMaximumHistory()
-{
-  return static_cast<int>(Internals::MaximumHistory);
+  return this->Impl->History->CanRedo();
 }
 
 void vtkEllipsoidalGaussianTransferFunction::ClearHistory()
 {
   // The ETFs do not change, so neither does the MTime.
-  this->Impl->UndoStack.clear();
-  this->Impl->RedoStack.clear();
+  this->Impl->History->Clear();
+}
+
+int vtkEllipsoidalGaussianTransferFunction::GetNumberOfUndoSteps()
+{
+  return this->Impl->History->GetNumberOfUndoSteps();
+}
+
+std::shared_ptr<const vtkETFSetState> vtkEllipsoidalGaussianTransferFunction::GetState()
+{
+  auto state = std::make_shared<vtkETFSetState>();
+  state->Functions = this->Impl->Current;
+  state->FeatureSpace = CopyOf(this->Impl->FeatureSpace);
+  return state;
+}
+
+bool vtkEllipsoidalGaussianTransferFunction::SetState(
+  const vtkETFSetState& state, const char* label, std::string* error)
+{
+  for (std::size_t j = 0; j < state.Functions.size(); ++j)
+  {
+    std::string why;
+    if (!state.Functions[j].IsValid(&why))
+    {
+      if (error)
+      {
+        *error = "function " + std::to_string(j) + ": " + why;
+      }
+      return false;
+    }
+  }
+  this->Impl->Commit(this, state.Functions, state.FeatureSpace, label);
+  return true;
 }
 
 //------------------------------------------------------------------------------
 double vtkEllipsoidalGaussianTransferFunction::EvaluateExtinction(const double x[2]) const
 {
+  if (!std::isfinite(x[0]) || !std::isfinite(x[1]))
+  {
+    return 0.0; // In no ETF (see the class comment).
+  }
   double tau = 0.0;
-  for (const Function& f : this->Impl->Current.Functions)
+  for (const Function& f : this->Impl->Current)
   {
     if (f.Visible)
     {
-      tau += PeakExtinction(f.PeakOpacity) * GaussianFalloff(f, x);
+      tau += PeakExtinction(f.PeakOpacity) * f.Falloff(x);
     }
   }
   return tau;
@@ -815,13 +779,14 @@ void vtkEllipsoidalGaussianTransferFunction::EvaluateColor(const double x[2], do
 {
   double tau = 0.0;
   double sum[3] = { 0.0, 0.0, 0.0 };
-  for (const Function& f : this->Impl->Current.Functions)
+  const bool finite = std::isfinite(x[0]) && std::isfinite(x[1]);
+  for (const Function& f : this->Impl->Current)
   {
-    if (!f.Visible)
+    if (!f.Visible || !finite)
     {
       continue;
     }
-    const double tauJ = PeakExtinction(f.PeakOpacity) * GaussianFalloff(f, x);
+    const double tauJ = PeakExtinction(f.PeakOpacity) * f.Falloff(x);
     tau += tauJ;
     for (int c = 0; c < 3; ++c)
     {
@@ -837,126 +802,15 @@ void vtkEllipsoidalGaussianTransferFunction::EvaluateColor(const double x[2], do
 }
 
 //------------------------------------------------------------------------------
-std::string vtkEllipsoidalGaussianTransferFunction::ToJSON() const
-{
-  Json::Value root(Json::objectValue);
-  root["format"] = FormatName;
-  root["version"] = FormatVersion;
-  if (!this->Impl->Current.FeatureNames.empty())
-  {
-    Json::Value names(Json::arrayValue);
-    for (const std::string& name : this->Impl->Current.FeatureNames)
-    {
-      names.append(name);
-    }
-    root["featureNames"] = names;
-  }
-  Json::Value functions(Json::arrayValue);
-  for (const Function& f : this->Impl->Current.Functions)
-  {
-    Json::Value item(Json::objectValue);
-    item["center"] = NumberArray(f.Center, 2);
-    item["covariance"] = NumberArray(f.Covariance, 3);
-    item["peakOpacity"] = f.PeakOpacity;
-    item["color"] = NumberArray(f.Color, 3);
-    item["visible"] = f.Visible;
-    item["locked"] = f.Locked;
-    item["weight"] = f.Weight;
-    functions.append(item);
-  }
-  root["functions"] = functions;
-
-  Json::StreamWriterBuilder builder;
-  // 17 significant digits: every double reads back bit-identical.
-  builder["precision"] = 17;
-  builder["precisionType"] = "significant";
-  builder["indentation"] = "  ";
-  return Json::writeString(builder, root) + "\n";
-}
-
-bool vtkEllipsoidalGaussianTransferFunction::FromJSON(const std::string& text)
-{
-  // Parse fully into a temporary; the current set changes only on success.
-  State candidate;
-  std::string error;
-  if (!ParseState(text, candidate, error))
-  {
-    vtkErrorMacro(<< "FromJSON: " << error);
-    return false;
-  }
-  etfCommit(candidate);
-  return true;
-}
-
-bool vtkEllipsoidalGaussianTransferFunction::Save(const char* fileName) const
-{
-  if (!fileName || !*fileName)
-  {
-    vtkErrorMacro(<< "Save: no file name");
-    return false;
-  }
-  std::ofstream file(fileName, std::ios::binary);
-  file << this->ToJSON();
-  file.close();
-  if (!file)
-  {
-    vtkErrorMacro(<< "Save: cannot write " << fileName);
-    return false;
-  }
-  return true;
-}
-
-bool vtkEllipsoidalGaussianTransferFunction::Load(const char* fileName)
-{
-  if (!fileName || !*fileName)
-  {
-    vtkErrorMacro(<< "Load: no file name");
-    return false;
-  }
-  std::ifstream file(fileName, std::ios::binary);
-  if (!file)
-  {
-    vtkErrorMacro(<< "Load: cannot open " << fileName);
-    return false;
-  }
-  std::ostringstream text;
-  text << file.rdbuf();
-  State candidate;
-  std::string error;
-  if (!ParseState(text.str(), candidate, error))
-  {
-    vtkErrorMacro(<< "Load: " << fileName << ": " << error);
-    return false;
-  }
-  etfCommit(candidate);
-  return true;
-}
-
-void vtkEllipsoidalGaussianTransferFunction::CopyFunctions(
-  vtkEllipsoidalGaussianTransferFunction* other)
-{
-  if (!other)
-  {
-    vtkErrorMacro(<< "CopyFunctions: null source");
-    return;
-  }
-  State candidate = other->Impl->Current;
-  etfCommit(candidate);
-}
-
-//------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianTransferFunction::Initialize()
 {
   this->Superclass::Initialize();
   Internals& impl = *this->Impl;
-  if (!impl.Current.Functions.empty() || !impl.Current.FeatureNames.empty() ||
-    !impl.UndoStack.empty() || !impl.RedoStack.empty())
-  {
-    impl.Current = State();
-    impl.UndoStack.clear();
-    impl.RedoStack.clear();
-    this->Modified();
-  }
+  impl.Current.clear();
+  vtkNew<vtkETFFeatureSpace> initial;
+  impl.CopyFeatureSpace(initial);
+  impl.History->Clear();
+  this->Modified();
 }
 
 void vtkEllipsoidalGaussianTransferFunction::ShallowCopy(vtkDataObject* source)
@@ -979,13 +833,13 @@ void vtkEllipsoidalGaussianTransferFunction::DeepCopy(vtkDataObject* source)
     return;
   }
   Internals& impl = *this->Impl;
-  impl.FeatureSpace->DeepCopy(other->Impl->FeatureSpace);
-  if (!(impl.Current == other->Impl->Current) || !impl.UndoStack.empty() ||
-    !impl.RedoStack.empty())
+  const bool changed = impl.Current != other->Impl->Current ||
+    !impl.FeatureSpace->IsEqual(other->Impl->FeatureSpace);
+  impl.Current = other->Impl->Current;
+  impl.CopyFeatureSpace(other->Impl->FeatureSpace);
+  impl.History->Clear();
+  if (changed)
   {
-    impl.Current = other->Impl->Current;
-    impl.UndoStack.clear();
-    impl.RedoStack.clear();
     this->Modified();
   }
 }
@@ -1015,7 +869,7 @@ void vtkEllipsoidalGaussianTransferFunction::SetFeatureSpace(vtkETFFeatureSpace*
     vtkErrorMacro(<< "SetFeatureSpace: null feature space");
     return;
   }
-  this->Impl->FeatureSpace->DeepCopy(space);
+  this->Impl->Commit(this, this->Impl->Current, space, "Feature space");
 }
 
 vtkMTimeType vtkEllipsoidalGaussianTransferFunction::GetMTime()
@@ -1032,8 +886,7 @@ void vtkEllipsoidalGaussianTransferFunction::SetFromMixture(const etf::GaussianM
                   << "-dimensional; ETFs live in a 2D feature space");
     return;
   }
-  State candidate = this->Impl->Current;
-  candidate.Functions.clear();
+  Functions candidate;
   const int k = static_cast<int>(mixture.Size());
   for (int j = 0; j < k; ++j)
   {
@@ -1048,28 +901,27 @@ void vtkEllipsoidalGaussianTransferFunction::SetFromMixture(const etf::GaussianM
     f.Center[0] = component.Mean[0];
     f.Center[1] = component.Mean[1];
     FromMatrix(component.Covariance, f.Covariance);
-    if (!AllFinite(f.Center, 2) || !IsPositiveDefinite(f.Covariance) ||
-      !std::isfinite(component.Weight) || component.Weight < 0.0)
-    {
-      vtkErrorMacro(<< "SetFromMixture: component " << j
-                    << " has a non-finite mean or weight or a covariance that is not positive "
-                       "definite");
-      return;
-    }
     f.Weight = component.Weight;
-    f.PeakOpacity = std::min(component.Weight, 1.0);
+    f.PeakOpacity = std::isfinite(component.Weight) ? std::min(std::max(component.Weight, 0.0), 1.0)
+                                                    : 0.0;
     f.Locked = component.Locked;
     const std::array<double, 3> rgb = etf::AutomaticColor(j, k, std::min(1, k));
     std::copy(rgb.begin(), rgb.end(), f.Color);
-    candidate.Functions.push_back(f);
+    std::string error;
+    if (!f.IsValid(&error))
+    {
+      vtkErrorMacro(<< "SetFromMixture: component " << j << ": " << error);
+      return;
+    }
+    candidate.push_back(f);
   }
-  etfCommit(candidate);
+  this->Impl->Commit(this, std::move(candidate), nullptr, "Fit");
 }
 
 etf::GaussianMixture vtkEllipsoidalGaussianTransferFunction::ToMixture() const
 {
   etf::GaussianMixture mixture(2);
-  for (const Function& f : this->Impl->Current.Functions)
+  for (const Function& f : this->Impl->Current)
   {
     etf::GaussianComponent component;
     component.Weight = f.Weight;
@@ -1085,18 +937,12 @@ etf::GaussianMixture vtkEllipsoidalGaussianTransferFunction::ToMixture() const
 void vtkEllipsoidalGaussianTransferFunction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const State& s = this->Impl->Current;
-  os << indent << "FeatureNames:";
-  for (const std::string& name : s.FeatureNames)
+  const Functions& functions = this->Impl->Current;
+  os << indent << "NumberOfFunctions: " << functions.size() << "\n";
+  const vtkIndent next = indent.GetNextIndent();
+  for (std::size_t j = 0; j < functions.size(); ++j)
   {
-    os << " \"" << name << "\"";
-  }
-  os << (s.FeatureNames.empty() ? " (none)\n" : "\n");
-  os << indent << "NumberOfFunctions: " << s.Functions.size() << "\n";
-  for (std::size_t j = 0; j < s.Functions.size(); ++j)
-  {
-    const Function& f = s.Functions[j];
-    const vtkIndent next = indent.GetNextIndent();
+    const Function& f = functions[j];
     os << indent << "Function " << j << ":\n";
     os << next << "Center: (" << f.Center[0] << ", " << f.Center[1] << ")\n";
     os << next << "Covariance: (" << f.Covariance[0] << ", " << f.Covariance[1] << ", "
@@ -1107,8 +953,7 @@ void vtkEllipsoidalGaussianTransferFunction::PrintSelf(ostream& os, vtkIndent in
     os << next << "Locked: " << (f.Locked ? "On" : "Off") << "\n";
     os << next << "Weight: " << f.Weight << "\n";
   }
-  os << indent << "UndoSteps: " << this->Impl->UndoStack.size() << "\n";
-  os << indent << "RedoSteps: " << this->Impl->RedoStack.size() << "\n";
-  os << indent << "MaximumHistory: " << Internals::MaximumHistory << "\n";
   os << indent << "FeatureSpace: " << this->Impl->FeatureSpace->Describe() << "\n";
+  os << indent << "EditHistory:\n";
+  this->Impl->History->PrintSelf(os, next);
 }

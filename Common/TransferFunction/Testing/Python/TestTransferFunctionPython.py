@@ -1,14 +1,13 @@
 """vtkEllipsoidalGaussianTransferFunction from Python: edits, undo/redo,
-evaluation against the closed form, errors, JSON round trip and a file in -T.
+evaluation against the closed form, errors, tuple getters and index checks
+(ValueError), a doc comment for every method, numpy arrays of the set, a drag
+as one undo step. JSON from Python: IO/JSON/Testing/Python.
 
 Run as: python3 TestTransferFunctionPython.py -D <data> -V <baseline> -T <temp>
 Exits non-zero on any failure.
 """
-import json
 import math
-import os
 import sys
-import tempfile
 
 from vtkmodules.vtkCommonCore import vtkCommand
 
@@ -21,14 +20,6 @@ def check(condition, what):
     if not condition:
         FAILURES.append(what)
         print("FAILED: " + what)
-
-
-def temp_dir():
-    args = sys.argv[1:]
-    for i, arg in enumerate(args[:-1]):
-        if arg == "-T":
-            return args[i + 1]
-    return tempfile.gettempdir()
 
 
 def state(tf):
@@ -100,53 +91,125 @@ def test_edits_and_undo():
 
     # Bad input: one error each, nothing changes.
     mtime = tf.GetMTime()
-    tf.Translate(7, 1.0, 1.0)
+    try:  # an index out of range is refused by the wrapper (VTK_EXPECTS)
+        tf.Translate(7, 1.0, 1.0)
+        check(False, "Translate(7) raises ValueError")
+    except ValueError:
+        pass
     tf.SetPeakOpacity(0, float("nan"))
     tf.Scale(0, 0.0, 1.0)
     tf.SetCovariance(0, [1.0, 2.0, 1.0])
-    check(errors.count == 4, "four bad edits give four errors (got %d)" % errors.count)
+    check(errors.count == 3, "three bad values give three errors (got %d)" % errors.count)
     check(state(tf) == edited and tf.GetMTime() == mtime, "bad edits change nothing")
 
 
-def test_json_round_trip():
+def test_tuples_and_index_checks():
+    """Issue 6 point 8: getters return tuples, a bad index raises."""
     tf = vtkEllipsoidalGaussianTransferFunction()
-    tf.AddFunctionFromRadii([1.0 / 3.0, 2.0 / 7.0], 1e-3 / 3.0, 1e-4 / 7.0, 17.0, 0.123456789,
-                            [0.1, 0.2, 0.3])
+    tf.AddFunctionFromRadii([1.0, 2.0], 3.0, 1.0, 30.0, 0.5, [1.0, 0.5, 0.0])
+    tf.AddFunctionFromRadii([4.0, 5.0], 1.0, 1.0, 0.0, 0.25, [0.0, 0.0, 1.0])
+    check(tf.GetCenter(0) == (1.0, 2.0), "GetCenter(0) is a tuple")
+    check(tf.GetCenter(1) == (4.0, 5.0), "GetCenter(1) is a tuple")
+    out = [0.0, 0.0, 0.0]
+    tf.GetCovariance(0, out)
+    check(tf.GetCovariance(0) == tuple(out), "GetCovariance(0) is the out-parameter's tuple")
+    radii = tf.GetRadii(0)
+    check(len(radii) == 2 and abs(radii[0] - 3.0) < 1e-12 and abs(radii[1] - 1.0) < 1e-12,
+          "GetRadii(0)")
+    check(tf.GetColor(0) == (1.0, 0.5, 0.0), "GetColor(0) is a tuple")
+    w = tf.GetWhitening(1)
+    check(len(w) == 4 and w == (1.0, 0.0, 0.0, 1.0), "GetWhitening(1) of a unit circle")
+
+    errors = ErrorCounter(tf)
+    for call in (lambda: tf.GetCenter(99), lambda: tf.GetCenter(-1), lambda: tf.GetColor(2),
+                 lambda: tf.GetPeakOpacity(2), lambda: tf.SetCenter(99, 0.0, 0.0),
+                 lambda: tf.Rotate(5, 10.0), lambda: tf.RemoveFunction(2),
+                 lambda: tf.GetCenter(99, [0.0, 0.0])):
+        try:
+            call()
+            check(False, "a bad index raises ValueError")
+        except ValueError as error:
+            check("GetNumberOfFunctions" in str(error), "the message names the bound")
+    check(errors.count == 0 and tf.GetNumberOfFunctions() == 2,
+          "a refused call never reaches C++ (no error, nothing removed)")
+
+
+def test_docstrings():
+    """Issue 6 point 8: every public method has its own doc comment in help()."""
+    from vtkmodules.vtkCommonCore import vtkObject
+    from vtkmodules.vtkCommonDataModel import vtkDataObject
+    from vtketf import vtkETFEditHistory, vtkETFFeatureSpace
+
+    for cls, base in ((vtkEllipsoidalGaussianTransferFunction, vtkDataObject),
+                      (vtkETFEditHistory, vtkObject), (vtkETFFeatureSpace, vtkObject)):
+        own = sorted(set(dir(cls)) - set(dir(base)) - {"__dict__", "__module__", "__doc__"})
+        overridden = ["Initialize", "DeepCopy", "ShallowCopy", "GetMTime", "GetData"]
+        undocumented = []
+        for name in own + [n for n in overridden if cls is vtkEllipsoidalGaussianTransferFunction]:
+            member = getattr(cls, name)
+            if not callable(member) or isinstance(member, type):
+                continue  # enumeration values and types
+            doc = member.__doc__ or ""
+            text = [line for line in doc.splitlines() if line.strip() and "(self" not in line
+                    and not line.startswith("C++:") and not line.startswith(name + "(")]
+            if not text:
+                undocumented.append(name)
+        check(not undocumented, "%s: methods without a doc comment: %s"
+              % (cls.__name__, ", ".join(undocumented)))
+        check(len(own) > 5, "%s: found its own methods" % cls.__name__)
+    text = vtkEllipsoidalGaussianTransferFunction.Rotate.__doc__
+    check("counter-clockwise" in text, "Rotate's own comment is in help()")
+    check("major and minor radii" in vtkEllipsoidalGaussianTransferFunction.Scale.__doc__,
+          "Scale's own comment is in help()")
+    check("Re-apply" in vtkEllipsoidalGaussianTransferFunction.Redo.__doc__,
+          "Redo's own comment is in help()")
+
+
+def test_numpy_arrays_and_drag():
+    """etf_arrays: the whole set as numpy arrays; a drag is one undo step."""
+    import numpy
+    import vtketf
+
+    tf = vtkEllipsoidalGaussianTransferFunction()
+    empty = vtketf.etf_arrays(tf)
+    check(empty["centers"].shape == (0, 2) and empty["covariances"].shape == (0, 2, 2),
+          "an empty set gives empty arrays")
+    tf.AddFunctionFromRadii([1.0, 2.0], 3.0, 1.0, 30.0, 0.5, [1.0, 0.5, 0.0])
     tf.AddFunctionFromComponent(0.3, [5.0, -1.0], [2.0, 0.5, 1.0])
     tf.SetVisibility(1, False)
     tf.SetLocked(0, True)
-    tf.SetFeatureNames("value", "gradient magnitude")
-    text = tf.ToJSON()
-    document = json.loads(text)
-    check(document["format"] == "vtketf-transfer-function" and document["version"] == 1,
-          "format and version")
-    check(len(document["functions"]) == 2, "two functions in the document")
-    check(document["functions"][0]["peakOpacity"] == 0.123456789, "peakOpacity in the JSON")
-    check(document["functions"][1]["visible"] is False, "visible in the JSON")
+    arrays = vtketf.etf_arrays(tf)
+    check(arrays["centers"].shape == (2, 2) and tuple(arrays["centers"][1]) == (5.0, -1.0),
+          "centers (k, 2)")
+    cov = arrays["covariances"]
+    check(cov.shape == (2, 2, 2) and numpy.all(cov == cov.transpose(0, 2, 1)),
+          "covariances (k, 2, 2), symmetric")
+    check(tuple(cov[1].ravel()) == (2.0, 0.5, 0.5, 1.0), "covariance of ETF 1")
+    check(tuple(cov[0][0]) == tf.GetCovariance(0)[:2], "covariance of ETF 0")
+    check(arrays["colors"].shape == (2, 3) and tuple(arrays["colors"][0]) == (1.0, 0.5, 0.0),
+          "colors (k, 3)")
+    check(list(arrays["peak_opacities"]) == [0.5, 0.3], "peak opacities")
+    check(list(arrays["weights"]) == [1.0, 0.3], "weights")
+    check(arrays["visible"].dtype == bool and list(arrays["visible"]) == [True, False],
+          "visible flags")
+    check(list(arrays["locked"]) == [True, False], "locked flags")
 
-    copy = vtkEllipsoidalGaussianTransferFunction()
-    check(copy.FromJSON(text), "FromJSON")
-    check(state(copy) == state(tf), "JSON round trip is exact")
-    check(copy.GetFeatureName(1) == "gradient magnitude", "feature names")
-
-    path = os.path.join(temp_dir(), "TestTransferFunctionPython.json")
-    check(tf.Save(path), "Save")
-    loaded = vtkEllipsoidalGaussianTransferFunction()
-    check(loaded.Load(path), "Load")
-    check(state(loaded) == state(tf), "file round trip is exact")
-    os.remove(path)
-
-    errors = ErrorCounter(copy)
-    before = state(copy)
-    check(not copy.FromJSON('{"format": "vtketf-transfer-function", "version": 2, "functions": []}'),
-          "version 2 rejected")
-    check(not copy.FromJSON("{not json"), "bad JSON rejected")
-    check(errors.count == 2 and state(copy) == before, "rejections leave the set untouched")
+    steps = tf.GetNumberOfUndoSteps()
+    tf.BeginEdit("Drag")
+    for _ in range(40):
+        tf.Translate(0, 0.125, 0.0)
+    tf.EndEdit()
+    check(tf.GetCenter(0) == (6.0, 2.0), "the drag moved the ETF")
+    check(tf.GetNumberOfUndoSteps() == steps + 1, "a 40-event drag is one undo step")
+    check(tf.GetEditHistory().GetUndoLabel() == "Drag", "the step is named")
+    check(tf.Undo() and tf.GetCenter(0) == (1.0, 2.0), "one Undo reverts the drag")
 
 
 def main():
     test_edits_and_undo()
-    test_json_round_trip()
+    test_tuples_and_index_checks()
+    test_docstrings()
+    test_numpy_arrays_and_drag()
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))
         return 1

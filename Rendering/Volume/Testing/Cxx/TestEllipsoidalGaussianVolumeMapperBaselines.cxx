@@ -4,6 +4,7 @@
 // The comparison is tight: RMSE <= 2 grey levels and at most 0.5% of the
 // pixels off by more than 24 levels; a vertically flipped baseline must fail.
 // ETF_UPDATE_BASELINES=1 writes the baselines instead. Run under xvfb-run.
+#include "vtkETFJSONReader.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 
@@ -109,7 +110,9 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   reader->SetFileName((dataDir + "/" + volumeFile).c_str());
   reader->Update();
   vtkNew<vtkEllipsoidalGaussianTransferFunction> functions;
-  const bool loaded = functions->Load(etfFile.c_str());
+  vtkNew<vtkETFJSONReader> jsonReader;
+  jsonReader->SetFileName(etfFile.c_str());
+  const bool loaded = jsonReader->ReadInto(functions);
   Check(loaded && functions->GetNumberOfFunctions() > 0, name + ": ETFs loaded from " + etfFile);
   if (!loaded)
   {
