@@ -90,7 +90,9 @@ void CheckCounts(const std::string& text)
     }
     if (ch == '{' || ch == '[')
     {
-      if (depth < 2)
+      // depth < 0 after more closings than openings: malformed, the parser
+      // reports it (the fuzzer found the out-of-bounds write without the guard).
+      if (depth >= 0 && depth < 2)
       {
         kinds[depth] = ch;
       }
@@ -195,6 +197,10 @@ public:
     if (text.find('\0') != std::string::npos)
     {
       Fail(what + " must not contain U+0000");
+    }
+    if (!vtketf_json::IsValidText(text))
+    {
+      Fail(what + " is not valid UTF-8");
     }
     return text;
   }

@@ -213,7 +213,24 @@ std::string vtkETFJSONWriter::ToString(vtkEllipsoidalGaussianTransferFunction* s
   builder["precision"] = 17;
   builder["precisionType"] = "significant";
   builder["indentation"] = "  ";
+  // Labels as they are ("µ", not "\u00b5"); IsWritable made sure they are UTF-8.
+  builder["emitUTF8"] = true;
   return Json::writeString(builder, root) + "\n";
+}
+
+std::string vtkETFJSONWriter::Check(vtkEllipsoidalGaussianTransferFunction* set)
+{
+  vtkETFFeatureSpace* space = set->GetFeatureSpace();
+  for (int a = 0; a < 2; ++a)
+  {
+    if (!vtketf_json::IsValidText(space->GetArrayName(a)) ||
+      !vtketf_json::IsValidText(space->GetExplicitAxisLabel(a)))
+    {
+      return "the array name or label of feature axis " + std::to_string(a) +
+        " is not valid UTF-8 (JSON text must be)";
+    }
+  }
+  return std::string();
 }
 
 void vtkETFJSONWriter::WriteData()
@@ -222,6 +239,13 @@ void vtkETFJSONWriter::WriteData()
   if (!set)
   {
     vtkErrorMacro(<< "the input is not a vtkEllipsoidalGaussianTransferFunction");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  const std::string invalid = Check(set);
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< "not written: " << invalid);
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }

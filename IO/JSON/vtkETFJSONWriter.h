@@ -54,8 +54,16 @@ public:
    */
   bool WriteSet(vtkEllipsoidalGaussianTransferFunction* set);
 
-  /** The document for set, as Write() would write it (no file involved). */
+  /**
+   * The document for set, as Write() would write it (no file involved).
+   * Check(set) first: a name that is not UTF-8 would not read back.
+   */
   static std::string ToString(vtkEllipsoidalGaussianTransferFunction* set);
+  /**
+   * Why set cannot be written ("" when it can): JSON text is UTF-8, so a
+   * feature-space array name or label that is not is refused, not mangled.
+   */
+  static std::string Check(vtkEllipsoidalGaussianTransferFunction* set);
 
 protected:
   vtkETFJSONWriter();

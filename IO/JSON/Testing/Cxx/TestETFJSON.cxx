@@ -328,6 +328,7 @@ void TestMalformed()
     { "not JSON", "this is not json" },
     { "truncated", Document(Good).substr(0, 60) },
     { "trailing garbage", Document(Good) + " x" },
+    { "more closings than openings", "]]]}}{" + Document(Good) },
     { "root is an array", "[" + Good + "]" },
     { "missing format", "{\"version\": 1, \"functions\": []}" },
     { "wrong format", Document(Good, R"("format": "vtk-colormap", "version": 1)") },
@@ -406,6 +407,10 @@ void TestStrict()
     { "arrayName a number", space("[" + axis0 + R"(, {"arrayName": 7, "component": 1}])") },
     { "missing arrayName", space("[" + axis0 + R"(, {"component": 1}])") },
     { "label with U+0000", space("[" + axis0 + R"(, {"arrayName": "", "component": 1, "label": "a\u0000b"}])") },
+    { "label not UTF-8", space("[" + axis0 + R"(, {"arrayName": "", "component": 1, "label": "speed \xeb"}])") },
+    { "label a lone surrogate", space("[" + axis0 + R"(, {"arrayName": "", "component": 1, "label": "\udc00"}])") },
+    { "arrayName overlong UTF-8", space("[" + axis0 + R"(, {"arrayName": "\xc0\xaf", "component": 1}])") },
+    { "featureNames not UTF-8", Document(Good, V1 + R"(, "featureNames": ["a", "\xff"])") },
     { "featureNames in version 2", Document(Good, V2(V2Object) + R"(, "featureNames": ["a", "b"])") },
     { "featureSpace not an object", Document(Good, V2("[]")) },
   };

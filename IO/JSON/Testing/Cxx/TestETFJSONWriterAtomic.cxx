@@ -3,6 +3,7 @@
 // full disk would) reports one error, leaves the old file loading as before
 // and leaves no temporary file; a successful write keeps the file's
 // permissions and a symbolic link; missing directories and non-files fail.
+#include "vtkETFFeatureSpace.h"
 #include "vtkETFJSONReader.h"
 #include "vtkETFJSONWriter.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
@@ -171,6 +172,13 @@ void TestPermissionsAndLinks(const std::string& tempDir)
     std::cout << "writing to '" << bad << "' fails: "
               << errors->GetLast().substr(errors->GetLast().rfind("): ") + 3);
   }
+  // A label that is not UTF-8 is refused (JSON text is UTF-8), the file kept.
+  writer->SetFileName(fileName.c_str());
+  set->GetFeatureSpace()->SetAxisLabel(1, "speed \xeb");
+  const int before = errors->GetErrors();
+  ETF_CHECK(!writer->WriteSet(set) && errors->GetErrors() == before + 1);
+  ETF_CHECK(errors->LastContains("UTF-8"));
+  ETF_CHECK(ReadFile(fileName, back) && back->GetPeakOpacity(0) == 0.125);
   std::remove(link.c_str());
   std::remove(fileName.c_str());
 }
