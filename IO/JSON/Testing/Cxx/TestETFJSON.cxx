@@ -478,6 +478,13 @@ void TestLimits(const std::string& tempDir)
   const double seconds = Seconds(start);
   std::cout << "over-limit documents (up to " << written.size() / 1e6 << " MB) rejected in "
             << seconds << " s in all\n";
+  // The nesting limit is reported as such (jsoncpp's exception is caught, not
+  // left to a generic handler or to abort the process as before).
+  vtkNew<vtkETFJSONReader> deep;
+  vtkNew<etf_test::MessageObserver> deepErrors;
+  deepErrors->Observe(deep);
+  ETF_CHECK(!ReadString(tf, Nested(1000), deep));
+  ETF_CHECK(std::string(deep->GetLastError()) == "nested deeper than 64 levels");
   // The 100,000-ETF documents took 1.8 s to load before (19.7 s in the issue's
   // instrumented run); now a scan refuses them before any parsing.
   ETF_CHECK(seconds < 2.0);
