@@ -2,6 +2,8 @@
 
 #include "vtkETFFeatureSpace.h"
 
+#include "EllipseAlgebra.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -25,6 +27,21 @@ double AccurateDeterminant(double a, double b, double c)
   const double bb = b * b;
   const double bbError = std::fma(-b, b, bb);
   return std::fma(a, c, -bb) + bbError;
+}
+
+Eigen::Matrix2d ToMatrix(const double c[3])
+{
+  Eigen::Matrix2d m;
+  m << c[0], c[1], c[1], c[2];
+  return m;
+}
+
+void FromMatrix(const Eigen::Matrix2d& m, double c[3])
+{
+  c[0] = m(0, 0);
+  // Average the off-diagonal so the stored covariance is exactly symmetric.
+  c[1] = 0.5 * (m(0, 1) + m(1, 0));
+  c[2] = m(1, 1);
 }
 
 // The covariance divided by its largest diagonal entry (so 0 < max(a, c) = 1
@@ -120,6 +137,130 @@ double vtkETFFunctionState::Falloff(const double x[2]) const
   const double cross = s.A * dy - s.B * dx;
   const double mahalanobis2 = (dx * dx / s.A + cross * cross / (s.A * det)) / s.Scale;
   return std::exp(-0.5 * mahalanobis2);
+}
+
+void vtkETFFunctionState::GetEllipse(double radii[2], double& angle) const
+{
+  const etf::Ellipse e = etf::EllipseFromCovariance(Eigen::Vector2d::Zero(), ToMatrix(this->Covariance));
+  radii[0] = e.Radii[0];
+  radii[1] = e.Radii[1];
+  angle = e.Angle;
+}
+
+bool vtkETFFunctionState::GetWhitening(double whitening[4]) const
+{
+  Eigen::Matrix2d w;
+  if (!IsCovarianceValid(this->Covariance) || !etf::WhiteningMatrix(ToMatrix(this->Covariance), w))
+  {
+    std::fill_n(whitening, 4, 0.0);
+    return false;
+  }
+  whitening[0] = w(0, 0);
+  whitening[1] = w(0, 1);
+  whitening[2] = w(1, 0);
+  whitening[3] = w(1, 1);
+  return true;
+}
+
+bool vtkETFFunctionState::SetCovarianceFromRadii(double r0, double r1, double angle, bool clampToLimit)
+{
+  if (!(r0 > 0.0) || !(r1 > 0.0) || !std::isfinite(r0) || !std::isfinite(r1) ||
+    !std::isfinite(angle))
+  {
+    return false;
+  }
+  const double limit = GetMaximumConditionNumber();
+  const double ratio = std::max(r0, r1) / std::min(r0, r1);
+  if (!(ratio * ratio <= limit) && !(clampToLimit && ratio * ratio <= 1.01 * limit))
+  {
+    return false;
+  }
+  double c[3];
+  FromMatrix(etf::CovarianceFromRadii(Eigen::Vector2d(r0, r1), angle), c);
+  if (!IsCovarianceValid(c))
+  {
+    const double smallest = 1.001 * std::max(r0, r1) / std::sqrt(limit);
+    (r0 < r1 ? r0 : r1) = std::max(std::min(r0, r1), smallest);
+    FromMatrix(etf::CovarianceFromRadii(Eigen::Vector2d(r0, r1), angle), c);
+    if (!IsCovarianceValid(c))
+    {
+      return false; // squares that overflow or underflow
+    }
+  }
+  std::copy_n(c, 3, this->Covariance);
+  return true;
+}
+
+bool vtkETFFunctionState::Rotate(double angle)
+{
+  double radii[2], current;
+  this->GetEllipse(radii, current);
+  return this->SetCovarianceFromRadii(radii[0], radii[1], current + angle, true);
+}
+
+bool vtkETFFunctionState::Scale(double majorFactor, double minorFactor)
+{
+  if (!(majorFactor > 0.0) || !(minorFactor > 0.0))
+  {
+    return false;
+  }
+  double radii[2], angle;
+  this->GetEllipse(radii, angle);
+  // A scaling that makes the ellipse no thinner is kept within the limit, as Rotate.
+  return this->SetCovarianceFromRadii(
+    radii[0] * majorFactor, radii[1] * minorFactor, angle, minorFactor >= majorFactor);
+}
+
+bool vtkETFFunctionState::Subdivide(vtkETFFunctionState& first, vtkETFFunctionState& second) const
+{
+  const auto children = etf::SubdivideAlongMajorAxis(
+    Eigen::Vector2d(this->Center[0], this->Center[1]), ToMatrix(this->Covariance));
+  // Children inherit opacity, colour, visibility and locked; they share the weight.
+  first = second = *this;
+  first.Weight = second.Weight = 0.5 * this->Weight;
+  for (int i = 0; i < 2; ++i)
+  {
+    first.Center[i] = children.first.first[i];
+    second.Center[i] = children.second.first[i];
+  }
+  FromMatrix(children.first.second, first.Covariance);
+  FromMatrix(children.second.second, second.Covariance);
+  return first.IsValid() && second.IsValid();
+}
+
+double vtkETFFunctionState::GetPeakExtinction() const
+{
+  const double alpha = std::min(std::max(this->PeakOpacity, 0.0), 1.0 - 1e-6);
+  return -std::log1p(-alpha);
+}
+
+double vtkETFFunctionState::Evaluate(
+  const std::vector<vtkETFFunctionState>& functions, const double x[2], double color[3])
+{
+  double tau = 0.0;
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  if (std::isfinite(x[0]) && std::isfinite(x[1]))
+  {
+    for (const vtkETFFunctionState& f : functions)
+    {
+      if (f.Visible)
+      {
+        const double tauJ = f.GetPeakExtinction() * f.Falloff(x);
+        tau += tauJ;
+        for (int c = 0; c < 3; ++c)
+        {
+          sum[c] += tauJ * f.Color[c];
+        }
+      }
+    }
+  }
+  // Where no ETF contributes (tau underflows to 0) the colour is black; it is
+  // invisible there anyway.
+  for (int c = 0; color && c < 3; ++c)
+  {
+    color[c] = tau > 0.0 ? sum[c] / tau : 0.0;
+  }
+  return tau;
 }
 
 //------------------------------------------------------------------------------

@@ -47,6 +47,51 @@ struct VTKETFCOMMONTRANSFERFUNCTION_EXPORT vtkETFFunctionState
    */
   bool IsValid(std::string* error = nullptr) const;
 
+  /** The radii (standard deviations, major first) and the major axis angle in radians. */
+  void GetEllipse(double radii[2], double& angle) const;
+  /** W with W^T W = Sigma^-1, row-major (W00, W01, W10, W11); false for an invalid covariance. */
+  bool GetWhitening(double whitening[4]) const;
+  /**
+   * Set the covariance from radii (either order) and the angle of the first
+   * (radians), decided on the radii: (larger / smaller)^2 must not exceed the
+   * condition-number limit. Rounding the three entries moves the eigenvalues
+   * of an ellipse within ~1e-4 of the limit to either side of it; then the
+   * smaller radius is raised to 1.001 times the limit's, a change far below
+   * what the entries resolve there, so that a shape accepted in one
+   * orientation is accepted in all. With clampToLimit (edits that make no ETF
+   * thinner: Rotate, uniform Scale) a ratio up to 1% over the limit is clamped
+   * the same way rather than refused: the radii computed from an accepted
+   * covariance carry that rounding. False (nothing changed) otherwise.
+   */
+  bool SetCovarianceFromRadii(double r0, double r1, double angle, bool clampToLimit = false);
+  /**
+   * Turn about the center by angle radians, through the radii (R Sigma R^T
+   * would round a thin ellipse's minor variance anew): always succeeds for a
+   * valid ETF and a finite angle.
+   */
+  bool Rotate(double angle);
+  /** Multiply the major and minor radii by factors > 0; false when that is not valid. */
+  bool Scale(double majorFactor, double minorFactor);
+  /**
+   * The two halves of a moment-preserving split along the major axis
+   * (etf::SubdivideAlongMajorAxis), each with half the weight; false when
+   * either would not be valid.
+   */
+  bool Subdivide(vtkETFFunctionState& first, vtkETFFunctionState& second) const;
+
+  /**
+   * -ln(1 - PeakOpacity), with the opacity clamped to 1 - 1e-6 so that an
+   * opaque ETF has a finite extinction (about 13.8 per unit distance).
+   */
+  double GetPeakExtinction() const;
+  /**
+   * The extinction at x summed over the visible ETFs of functions and, when
+   * color is not null, the extinction-weighted mean colour (black where
+   * nothing contributes). A non-finite x lies in no ETF: 0 and black.
+   */
+  static double Evaluate(
+    const std::vector<vtkETFFunctionState>& functions, const double x[2], double color[3]);
+
   /**
    * exp(-d^T Sigma^-1 d / 2) with d = x - Center, for a finite x: computed on
    * the covariance scaled to a largest diagonal entry of 1 and as a sum of two
