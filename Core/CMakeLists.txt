@@ -5,6 +5,7 @@ set(core_sources
   BoxBound.cxx
   EllipseAlgebra.cxx
   ExpectationMaximization.cxx
+  FeatureHistogram.cxx
   GaussianMixture.cxx
   GreedyMixtureFitter.cxx
   PerceptualColors.cxx
@@ -14,6 +15,7 @@ set(core_headers
   BoxBound.h
   EllipseAlgebra.h
   ExpectationMaximization.h
+  FeatureHistogram.h
   FeatureSpace.h
   GaussLegendre.h
   GaussianMixture.h

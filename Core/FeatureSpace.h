@@ -144,15 +144,27 @@ void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int d
 
 /// Histogram bin of x on [minimum, maximum] with n equal bins: bin b holds
 /// minimum + b w <= x < minimum + (b+1) w, w = (maximum - minimum) / n; x ==
-/// maximum goes to the last bin. -1 when x is outside the range.
+/// maximum goes to the last bin. -1 when x is outside the range (NaN
+/// included) or n < 1.
+///
+/// Defined for every input: the product is converted to int only once it is
+/// known to lie in [0, n), so a range whose width overflowed (binsPerUnit 0,
+/// and inf * 0 = NaN) or an infinite binsPerUnit never reaches a float-to-int
+/// conversion out of range (undefined behaviour; on x86 it gave INT_MIN). The
+/// histogram checks its axes with MakeHistogramAxis (FeatureHistogram.h) so
+/// such ranges are reported as errors before any voxel is binned.
 inline int BinIndex(double x, double minimum, double maximum, double binsPerUnit, int n)
 {
-  if (!(x >= minimum && x <= maximum))
+  if (!(x >= minimum && x <= maximum) || n < 1)
   {
     return -1;
   }
-  const int b = static_cast<int>((x - minimum) * binsPerUnit);
-  return b < n ? b : n - 1;
+  const double t = (x - minimum) * binsPerUnit;
+  if (!(t >= 0.0))
+  {
+    return -1; // NaN: inf * 0 from a degenerate axis
+  }
+  return t < static_cast<double>(n) ? static_cast<int>(t) : n - 1;
 }
 
 } // namespace etf

@@ -8,7 +8,7 @@ execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${BINARY_DIR}"
 if (NOT result EQUAL 0)
   message(FATAL_ERROR "static configure failed:\n${output}${errors}")
 endif ()
-set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestGreedyMixtureFitter
+set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestFeatureHistogram TestGreedyMixtureFitter
   TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction)
 execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target ${targets}
   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)

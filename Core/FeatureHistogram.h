@@ -1,0 +1,225 @@
+// Plain C++ (no VTK): the binning kernel of the 2D feature histogram
+// (vtkETFFeatureHistogram drives it with vtkSMPTools).
+//
+// The work is split in two separable steps, so that a distributed version can
+// reduce each exactly between them (issue 11): the feature range (min/max,
+// exact in any order) and then the counts and per-bin feature sums over a
+// range every piece agrees on.
+//
+// Reproducibility: the per-bin sums of the features (the fit uses the bin
+// centroids) are floating-point sums, whose value depends on the order of the
+// additions. The z-slices are therefore cut into slabs by MakeSlabPartition,
+// which looks at nz only, never at the thread count; each slab is binned
+// sequentially in scan order into a table of its own, and the tables are
+// added into the result in slab order (MergeAndClear). The result is the same
+// bit for bit whatever the number of threads and however they are scheduled.
+#ifndef etf_FeatureHistogram_h
+#define etf_FeatureHistogram_h
+
+#include "FeatureSpace.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace etf
+{
+
+/// Limits checked before anything is allocated. Per axis: keeps bin indices
+/// and image extents far inside int. In all: one table (a 64-bit count and
+/// two double sums per bin, 24 bytes) stays at 96 MiB; the histogram holds
+/// the result table, the output image (8 bytes a bin) and at most
+/// HistogramSlabTableBudget bytes of slab tables, about 350 MiB at the limit.
+constexpr int MaximumHistogramBinsPerAxis = 65536;
+constexpr std::int64_t MaximumHistogramBins = std::int64_t(1) << 22; // 4,194,304 (2048 x 2048)
+/// Bytes of slab tables binned at the same time (at least one table).
+constexpr std::size_t HistogramSlabTableBudget = std::size_t(256) << 20;
+/// Bytes per bin of a HistogramTable.
+constexpr std::size_t HistogramBytesPerBin = sizeof(std::int64_t) + 2 * sizeof(double);
+
+/// Why a histogram cannot be built (None: it can).
+enum class HistogramProblem
+{
+  None,
+  NonPositiveBins,    // a bin count < 1
+  TooManyBinsPerAxis, // a bin count > MaximumHistogramBinsPerAxis
+  TooManyBins,        // n0 * n1 > MaximumHistogramBins
+  NonFiniteRange,     // a range bound is NaN or +-inf (e.g. a gradient that overflowed)
+  EmptyRange,         // !(maximum > minimum)
+  WidthOverflow,      // maximum - minimum overflows (e.g. [-1e308, 1e308])
+  WidthUnderflow,     // the bin width, or bins per unit, is not a normal positive number
+};
+
+/// A sentence for messages, e.g. "the range width overflows a double".
+const char* DescribeHistogramProblem(HistogramProblem problem);
+
+/// Checks a pair of bin counts against the limits.
+HistogramProblem CheckHistogramBins(int n0, int n1);
+
+/// One axis: Bins bins of width Width on [Minimum, Maximum].
+struct HistogramAxis
+{
+  double Minimum = 0.0;
+  double Maximum = 1.0;
+  int Bins = 1;
+  double Width = 1.0;
+  double BinsPerUnit = 1.0;
+  int Index(double x) const { return BinIndex(x, this->Minimum, this->Maximum, this->BinsPerUnit, this->Bins); }
+};
+
+/// Sets up an axis, or says why it cannot be (axis untouched then).
+HistogramProblem MakeHistogramAxis(double minimum, double maximum, int bins, HistogramAxis& axis);
+
+/// A constant feature has no width: widen [v, v] to [v - 0.5, v + 0.5].
+void WidenDegenerateRange(double range[2]);
+
+/// The range of the valid features seen so far.
+struct FeatureRange
+{
+  double Minimum[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double Maximum[2] = { -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
+  std::int64_t Valid = 0;
+  std::int64_t Skipped = 0;
+
+  bool Empty() const { return this->Valid == 0; }
+  void Merge(const FeatureRange& other);
+};
+
+/// A dense partial histogram: per bin the voxel count and the sums of both
+/// features (bin centroid = sums / count), plus the bins it touched, so that
+/// merging and clearing cost what it holds, not the number of bins.
+struct HistogramTable
+{
+  std::vector<std::int64_t> Counts;
+  std::vector<double> Sums; // 2 per bin: feature 0, feature 1
+  std::vector<std::int64_t> Touched;
+  std::int64_t Skipped = 0;
+  std::int64_t OutOfRange = 0;
+
+  /// Zeroed storage for bins bins, room for touched bins touched without a
+  /// reallocation (binning then never allocates; this may throw std::bad_alloc).
+  void Allocate(std::size_t bins, std::size_t touched);
+  /// Adds slab into this bin by bin, then zeroes slab for its next use.
+  void MergeAndClear(HistogramTable& slab);
+};
+
+/// Fixed z-slabs: a function of nz only (see the file comment).
+struct SlabPartition
+{
+  int Slices = 0;
+  int Slabs = 0;
+  int Begin(int slab) const { return static_cast<int>(static_cast<std::int64_t>(slab) * this->Slices / this->Slabs); }
+  int End(int slab) const { return this->Begin(slab + 1); }
+};
+/// min(nz, 64) slabs of nearly equal thickness.
+SlabPartition MakeSlabPartition(int nz);
+/// Slab tables binned at once: min(threads, slabs) within the memory budget, >= 1.
+int ConcurrentSlabTables(int threads, int slabs, std::size_t bins);
+
+/// A Source has int Dims[3] and VisitRow(j, k, visit) calling
+/// visit(f0, f1, valid) for each voxel i of row (j, k) in order.
+template <typename Source>
+void AccumulateRange(const Source& src, int kBegin, int kEnd, FeatureRange& range)
+{
+  double lo0 = range.Minimum[0], hi0 = range.Maximum[0], lo1 = range.Minimum[1], hi1 = range.Maximum[1];
+  std::int64_t valid = 0, skipped = 0;
+  for (int k = kBegin; k < kEnd; ++k)
+  {
+    for (int j = 0; j < src.Dims[1]; ++j)
+    {
+      src.VisitRow(j, k, [&](double f0, double f1, bool ok) {
+        if (!ok)
+        {
+          ++skipped;
+          return;
+        }
+        ++valid;
+        lo0 = f0 < lo0 ? f0 : lo0;
+        hi0 = f0 > hi0 ? f0 : hi0;
+        lo1 = f1 < lo1 ? f1 : lo1;
+        hi1 = f1 > hi1 ? f1 : hi1;
+      });
+    }
+  }
+  range.Minimum[0] = lo0;
+  range.Maximum[0] = hi0;
+  range.Minimum[1] = lo1;
+  range.Maximum[1] = hi1;
+  range.Valid += valid;
+  range.Skipped += skipped;
+}
+
+/// Bins the slices [kBegin, kEnd) into table, sequentially in scan order.
+/// table must have room for min(bins, voxels of the slices) touched bins.
+template <typename Source>
+void AccumulateHistogram(const Source& src, int kBegin, int kEnd, const HistogramAxis axes[2], HistogramTable& table)
+{
+  std::int64_t* counts = table.Counts.data();
+  double* sums = table.Sums.data();
+  std::int64_t skipped = 0, outOfRange = 0;
+  const HistogramAxis a0 = axes[0], a1 = axes[1];
+  for (int k = kBegin; k < kEnd; ++k)
+  {
+    for (int j = 0; j < src.Dims[1]; ++j)
+    {
+      src.VisitRow(j, k, [&](double f0, double f1, bool valid) {
+        if (!valid)
+        {
+          ++skipped;
+          return;
+        }
+        const int b0 = a0.Index(f0);
+        const int b1 = a1.Index(f1);
+        if (b0 < 0 || b1 < 0)
+        {
+          ++outOfRange;
+          return;
+        }
+        const std::int64_t b = b0 + static_cast<std::int64_t>(a0.Bins) * b1;
+        if (counts[b]++ == 0)
+        {
+          table.Touched.push_back(b);
+        }
+        sums[2 * b] += f0;
+        sums[2 * b + 1] += f1;
+      });
+    }
+  }
+  table.Skipped += skipped;
+  table.OutOfRange += outOfRange;
+}
+
+/// (value, gradient magnitude) straight from a strided array (FeatureSpace.h).
+template <typename T>
+struct ValueGradientSource
+{
+  const T* Base = nullptr;
+  std::int64_t Strides[3] = { 0, 0, 0 };
+  int Dims[3] = { 0, 0, 0 };
+  double Factors[3] = { 0.0, 0.0, 0.0 };
+
+  /// data: the first tuple; component c of numberOfComponents per tuple.
+  ValueGradientSource(const T* data, int numberOfComponents, int component, const int dims[3], const double spacing[3])
+    : Base(data + component)
+  {
+    this->Strides[0] = numberOfComponents;
+    this->Strides[1] = static_cast<std::int64_t>(numberOfComponents) * dims[0];
+    this->Strides[2] = this->Strides[1] * dims[1];
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Dims[a] = dims[a];
+    }
+    CentralDifferenceFactors(spacing, this->Factors);
+  }
+
+  template <typename Visit>
+  void VisitRow(int j, int k, Visit&& visit) const
+  {
+    ForEachVoxelInRow(this->Base, this->Strides, this->Dims, this->Factors, j, k, visit);
+  }
+};
+
+} // namespace etf
+
+#endif

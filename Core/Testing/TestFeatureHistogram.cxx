@@ -1,0 +1,209 @@
+// The binning kernel (FeatureHistogram.h) and BinIndex (FeatureSpace.h):
+// - BinIndex returns -1 or a bin in [0, n) for every input, including the
+//   degenerate axes that made it convert NaN or inf to int (issue 8 item 5:
+//   binsPerUnit 0 from an overflowed width, inf * 0 = NaN; an infinite
+//   binsPerUnit); the old code returned INT_MIN there;
+// - MakeHistogramAxis and CheckHistogramBins name each bad case;
+// - the slab partition depends on nz only and covers it exactly, and slab
+//   tables merged in slab order give the same bits whatever order the slabs
+//   were binned in and however many tables were in use (issue 8 item 7).
+#include "FeatureHistogram.h"
+
+#include "etfTestUtilities.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace
+{
+const double inf = std::numeric_limits<double>::infinity();
+const double nan = std::numeric_limits<double>::quiet_NaN();
+
+bool InRange(int b, int n)
+{
+  return b >= -1 && b < n;
+}
+
+void TestBinIndex()
+{
+  // Ordinary axis: the documented half-open bins, the maximum in the last.
+  const int n = 10;
+  for (int i = 0; i <= 100; ++i)
+  {
+    const double x = i / 100.0;
+    const int expected = std::min(static_cast<int>(std::floor(x * n)), n - 1);
+    ETF_CHECK(etf::BinIndex(x, 0.0, 1.0, n / 1.0, n) == expected);
+  }
+  ETF_CHECK(etf::BinIndex(-1e-300, 0.0, 1.0, 10.0, n) == -1);
+  ETF_CHECK(etf::BinIndex(nan, 0.0, 1.0, 10.0, n) == -1);
+  ETF_CHECK(etf::BinIndex(0.5, 0.0, 1.0, 10.0, 0) == -1);
+
+  // Degenerate axes: whatever the answer, it must be -1 or a bin.
+  const double huge = 1e308;
+  const double overflowedScale = 256 / (huge - -huge); // 256 / inf = 0
+  const double xs[] = { -huge, -1.0, 0.0, 1.0, 7.9e307, huge, inf, -inf, nan };
+  const double scales[] = { overflowedScale, inf, nan, -1.0, 1e300 };
+  for (double scale : scales)
+  {
+    for (double x : xs)
+    {
+      ETF_CHECK(InRange(etf::BinIndex(x, -huge, huge, scale, 256), 256));
+      ETF_CHECK(InRange(etf::BinIndex(x, 0.0, inf, scale, 256), 256));
+    }
+  }
+  // The cases of the issue exactly: (x - min) = inf, times 0.
+  ETF_CHECK(etf::BinIndex(huge, -huge, huge, overflowedScale, 256) == -1);
+  ETF_CHECK(etf::BinIndex(1.0, 0.0, 2.0, inf, 256) == 255);
+}
+
+void TestAxisProblems()
+{
+  etf::HistogramAxis axis;
+  using P = etf::HistogramProblem;
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 1.0, 4, axis) == P::None);
+  ETF_CHECK(axis.Width == 0.25 && axis.BinsPerUnit == 4.0 && axis.Bins == 4);
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, inf, 4, axis) == P::NonFiniteRange);
+  ETF_CHECK(etf::MakeHistogramAxis(nan, 1.0, 4, axis) == P::NonFiniteRange);
+  ETF_CHECK(etf::MakeHistogramAxis(-1e308, 1e308, 256, axis) == P::WidthOverflow);
+  ETF_CHECK(etf::MakeHistogramAxis(1.0, 1.0, 4, axis) == P::EmptyRange);
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 1e-310, 256, axis) == P::WidthUnderflow);
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 1.0, 0, axis) == P::NonPositiveBins);
+  ETF_CHECK(axis.Width == 0.25); // a rejected axis is left untouched
+
+  ETF_CHECK(etf::CheckHistogramBins(256, 256) == P::None);
+  ETF_CHECK(etf::CheckHistogramBins(65536, 64) == P::None);
+  ETF_CHECK(etf::CheckHistogramBins(2048, 2048) == P::None);
+  ETF_CHECK(etf::CheckHistogramBins(100000, 100000) == P::TooManyBinsPerAxis);
+  ETF_CHECK(etf::CheckHistogramBins(65537, 1) == P::TooManyBinsPerAxis);
+  ETF_CHECK(etf::CheckHistogramBins(2049, 2048) == P::TooManyBins);
+  ETF_CHECK(etf::CheckHistogramBins(0, 5) == P::NonPositiveBins);
+  ETF_CHECK(std::strlen(etf::DescribeHistogramProblem(P::TooManyBins)) > 10);
+}
+
+// A noisy synthetic source: features are random doubles per voxel.
+struct NoiseSource
+{
+  int Dims[3];
+  std::vector<double> F0, F1;
+  template <typename Visit>
+  void VisitRow(int j, int k, Visit&& visit) const
+  {
+    const std::size_t row = static_cast<std::size_t>(this->Dims[0]) * (j + static_cast<std::size_t>(this->Dims[1]) * k);
+    for (int i = 0; i < this->Dims[0]; ++i)
+    {
+      visit(this->F0[row + i], this->F1[row + i], !std::isnan(this->F0[row + i]));
+    }
+  }
+};
+
+// Bins every slab into one of `tables` tables, in the slab order given, and
+// merges them in slab order, a group of `tables` slabs at a time.
+etf::HistogramTable BinInGroups(const NoiseSource& src, const etf::HistogramAxis axes[2], int tables, bool reversed)
+{
+  const etf::SlabPartition slabs = etf::MakeSlabPartition(src.Dims[2]);
+  const std::size_t bins = static_cast<std::size_t>(axes[0].Bins) * axes[1].Bins;
+  etf::HistogramTable result;
+  result.Allocate(bins, 0);
+  std::vector<etf::HistogramTable> slots(tables);
+  for (etf::HistogramTable& t : slots)
+  {
+    t.Allocate(bins, bins);
+  }
+  for (int first = 0; first < slabs.Slabs; first += tables)
+  {
+    const int last = std::min(slabs.Slabs, first + tables);
+    for (int i = first; i < last; ++i)
+    {
+      const int s = reversed ? last - 1 - (i - first) : i;
+      etf::AccumulateHistogram(src, slabs.Begin(s), slabs.End(s), axes, slots[s - first]);
+    }
+    for (int s = first; s < last; ++s)
+    {
+      result.MergeAndClear(slots[s - first]);
+    }
+  }
+  for (const etf::HistogramTable& t : slots)
+  {
+    for (std::size_t b = 0; b < bins; ++b)
+    {
+      ETF_CHECK(t.Counts[b] == 0 && t.Sums[2 * b] == 0.0 && t.Sums[2 * b + 1] == 0.0);
+    }
+    ETF_CHECK(t.Touched.empty());
+  }
+  return result;
+}
+
+void TestSlabsAndDeterminism()
+{
+  for (int nz : { 1, 7, 64, 65, 200 })
+  {
+    const etf::SlabPartition p = etf::MakeSlabPartition(nz);
+    ETF_CHECK(p.Slabs == std::min(nz, 64) && p.Begin(0) == 0 && p.End(p.Slabs - 1) == nz);
+    for (int s = 0; s + 1 < p.Slabs; ++s)
+    {
+      ETF_CHECK(p.End(s) == p.Begin(s + 1) && p.End(s) > p.Begin(s));
+    }
+  }
+  ETF_CHECK(etf::ConcurrentSlabTables(8, 64, 65536) == 8);
+  ETF_CHECK(etf::ConcurrentSlabTables(8, 3, 65536) == 3);
+  ETF_CHECK(etf::ConcurrentSlabTables(16, 64, 1 << 22) == 2); // 96 MiB tables in a 256 MiB budget
+  ETF_CHECK(etf::ConcurrentSlabTables(0, 64, 1 << 22) == 1);
+
+  NoiseSource src{ { 23, 19, 90 }, {}, {} };
+  const std::size_t voxels = static_cast<std::size_t>(src.Dims[0]) * src.Dims[1] * src.Dims[2];
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (std::size_t v = 0; v < voxels; ++v)
+  {
+    src.F0.push_back(v % 97 == 0 ? nan : noise(random));
+    src.F1.push_back(std::abs(noise(random)) * 1e3);
+  }
+  etf::HistogramAxis axes[2];
+  ETF_CHECK(etf::MakeHistogramAxis(-1.0, 1.0, 16, axes[0]) == etf::HistogramProblem::None);
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 2000.0, 8, axes[1]) == etf::HistogramProblem::None);
+  const etf::HistogramTable reference = BinInGroups(src, axes, 1, false);
+  std::int64_t total = reference.Skipped + reference.OutOfRange;
+  for (std::int64_t c : reference.Counts)
+  {
+    total += c;
+  }
+  ETF_CHECK(total == static_cast<std::int64_t>(voxels));
+  ETF_CHECK(reference.Skipped == static_cast<std::int64_t>((voxels + 96) / 97));
+  for (int tables : { 2, 3, 8, 64 })
+  {
+    for (bool reversed : { false, true })
+    {
+      const etf::HistogramTable t = BinInGroups(src, axes, tables, reversed);
+      ETF_CHECK(t.Counts == reference.Counts && t.Skipped == reference.Skipped && t.OutOfRange == reference.OutOfRange);
+      ETF_CHECK(std::memcmp(t.Sums.data(), reference.Sums.data(), sizeof(double) * t.Sums.size()) == 0);
+    }
+  }
+}
+
+void TestRange()
+{
+  etf::FeatureRange a, b;
+  ETF_CHECK(a.Empty());
+  NoiseSource src{ { 2, 1, 2 }, { 1.0, nan, -3.0, 4.0 }, { 0.5, 9.0, 2.0, 0.25 } };
+  etf::AccumulateRange(src, 0, 1, a);
+  etf::AccumulateRange(src, 1, 2, b);
+  a.Merge(b);
+  ETF_CHECK(a.Valid == 3 && a.Skipped == 1);
+  ETF_CHECK(a.Minimum[0] == -3.0 && a.Maximum[0] == 4.0 && a.Minimum[1] == 0.25 && a.Maximum[1] == 2.0);
+  double constant[2] = { 7.0, 7.0 };
+  etf::WidenDegenerateRange(constant);
+  ETF_CHECK(constant[0] == 6.5 && constant[1] == 7.5);
+}
+} // namespace
+
+int main()
+{
+  TestBinIndex();
+  TestAxisProblems();
+  TestSlabsAndDeterminism();
+  TestRange();
+  return ETF_TEST_RESULT();
+}
