@@ -66,6 +66,7 @@ add_subdirectory(Core)
 # VTK itself: vtk_module_build add_subdirectory()s each).
 set(vtketf_module_dirs
   Common/TransferFunction
+  Filters/Histogram
   Filters/Mixture
   Rendering/Volume
   Rendering/Reference)

@@ -18,6 +18,7 @@
 
 #include "FeatureSpace.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -188,6 +189,67 @@ void AccumulateHistogram(const Source& src, int kBegin, int kEnd, const Histogra
   }
   table.Skipped += skipped;
   table.OutOfRange += outOfRange;
+}
+
+/// The range step over fixed slabs. parallelFor(first, last, body) must call
+/// body(s0, s1) on sub-ranges covering [first, last), in any order and on any
+/// threads (the filter passes vtkSMPTools::For).
+template <typename Source, typename ParallelFor>
+FeatureRange ComputeFeatureRange(const Source& src, const SlabPartition& slabs, ParallelFor&& parallelFor)
+{
+  std::vector<FeatureRange> ranges(slabs.Slabs);
+  parallelFor(0, slabs.Slabs, [&](int first, int last) {
+    for (int s = first; s < last; ++s)
+    {
+      AccumulateRange(src, slabs.Begin(s), slabs.End(s), ranges[s]);
+    }
+  });
+  FeatureRange range; // min and max are exact in any order
+  for (const FeatureRange& r : ranges)
+  {
+    range.Merge(r);
+  }
+  return range;
+}
+
+/// The count step: slabs binned `tables` at a time (one table each, in
+/// parallel), then added into result in slab order, so the sums do not depend
+/// on tables, on the threads or on the order the slabs ran in. progress(f)
+/// is called after each group with the fraction done. May throw
+/// std::bad_alloc (allocation only, never inside parallelFor).
+template <typename Source, typename ParallelFor, typename Progress>
+void ComputeHistogram(const Source& src, const SlabPartition& slabs, const HistogramAxis axes[2], int tables,
+  HistogramTable& result, ParallelFor&& parallelFor, Progress&& progress)
+{
+  const std::size_t bins = static_cast<std::size_t>(axes[0].Bins) * axes[1].Bins;
+  std::size_t slabVoxels = 0;
+  for (int s = 0; s < slabs.Slabs; ++s)
+  {
+    const std::size_t slices = static_cast<std::size_t>(slabs.End(s) - slabs.Begin(s));
+    slabVoxels = std::max(slabVoxels, slices * src.Dims[0] * src.Dims[1]);
+  }
+  result.Allocate(bins, 0);
+  std::vector<HistogramTable> slots(static_cast<std::size_t>(std::max(1, tables)));
+  for (HistogramTable& t : slots)
+  {
+    t.Allocate(bins, slabVoxels);
+  }
+  const int group = static_cast<int>(slots.size());
+  for (int first = 0; first < slabs.Slabs; first += group)
+  {
+    const int last = std::min(slabs.Slabs, first + group);
+    parallelFor(first, last, [&](int s0, int s1) {
+      for (int s = s0; s < s1; ++s)
+      {
+        AccumulateHistogram(src, slabs.Begin(s), slabs.End(s), axes, slots[s - first]);
+      }
+    });
+    for (int s = first; s < last; ++s)
+    {
+      result.MergeAndClear(slots[s - first]);
+    }
+    progress(static_cast<double>(last) / slabs.Slabs);
+  }
 }
 
 /// (value, gradient magnitude) straight from a strided array (FeatureSpace.h).

@@ -6,15 +6,19 @@
 // - MakeHistogramAxis and CheckHistogramBins name each bad case;
 // - the slab partition depends on nz only and covers it exactly, and slab
 //   tables merged in slab order give the same bits whatever order the slabs
-//   were binned in and however many tables were in use (issue 8 item 7).
+//   were binned in, on however many threads, and however many tables were in
+//   use (issue 8 item 7); every slab table is left zeroed for reuse.
 #include "FeatureHistogram.h"
 
 #include "etfTestUtilities.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace
@@ -99,40 +103,42 @@ struct NoiseSource
   }
 };
 
-// Bins every slab into one of `tables` tables, in the slab order given, and
-// merges them in slab order, a group of `tables` slabs at a time.
-etf::HistogramTable BinInGroups(const NoiseSource& src, const etf::HistogramAxis axes[2], int tables, bool reversed)
+// parallelFor variants: in order, in reverse order, and one std::thread per
+// slab (each racing the others); the sums must not care.
+void InOrder(int first, int last, const std::function<void(int, int)>& body)
 {
-  const etf::SlabPartition slabs = etf::MakeSlabPartition(src.Dims[2]);
-  const std::size_t bins = static_cast<std::size_t>(axes[0].Bins) * axes[1].Bins;
+  body(first, last);
+}
+
+void Reversed(int first, int last, const std::function<void(int, int)>& body)
+{
+  for (int s = last - 1; s >= first; --s)
+  {
+    body(s, s + 1);
+  }
+}
+
+void Threaded(int first, int last, const std::function<void(int, int)>& body)
+{
+  std::vector<std::thread> threads;
+  for (int s = first; s < last; ++s)
+  {
+    threads.emplace_back([&body, s] { body(s, s + 1); });
+  }
+  for (std::thread& t : threads)
+  {
+    t.join();
+  }
+}
+
+etf::HistogramTable Bin(const NoiseSource& src, const etf::HistogramAxis axes[2], int tables,
+  void (*parallelFor)(int, int, const std::function<void(int, int)>&))
+{
   etf::HistogramTable result;
-  result.Allocate(bins, 0);
-  std::vector<etf::HistogramTable> slots(tables);
-  for (etf::HistogramTable& t : slots)
-  {
-    t.Allocate(bins, bins);
-  }
-  for (int first = 0; first < slabs.Slabs; first += tables)
-  {
-    const int last = std::min(slabs.Slabs, first + tables);
-    for (int i = first; i < last; ++i)
-    {
-      const int s = reversed ? last - 1 - (i - first) : i;
-      etf::AccumulateHistogram(src, slabs.Begin(s), slabs.End(s), axes, slots[s - first]);
-    }
-    for (int s = first; s < last; ++s)
-    {
-      result.MergeAndClear(slots[s - first]);
-    }
-  }
-  for (const etf::HistogramTable& t : slots)
-  {
-    for (std::size_t b = 0; b < bins; ++b)
-    {
-      ETF_CHECK(t.Counts[b] == 0 && t.Sums[2 * b] == 0.0 && t.Sums[2 * b + 1] == 0.0);
-    }
-    ETF_CHECK(t.Touched.empty());
-  }
+  std::vector<double> progress;
+  etf::ComputeHistogram(src, etf::MakeSlabPartition(src.Dims[2]), axes, tables, result, parallelFor,
+    [&](double done) { progress.push_back(done); });
+  ETF_CHECK(!progress.empty() && progress.back() == 1.0 && std::is_sorted(progress.begin(), progress.end()));
   return result;
 }
 
@@ -164,7 +170,7 @@ void TestSlabsAndDeterminism()
   etf::HistogramAxis axes[2];
   ETF_CHECK(etf::MakeHistogramAxis(-1.0, 1.0, 16, axes[0]) == etf::HistogramProblem::None);
   ETF_CHECK(etf::MakeHistogramAxis(0.0, 2000.0, 8, axes[1]) == etf::HistogramProblem::None);
-  const etf::HistogramTable reference = BinInGroups(src, axes, 1, false);
+  const etf::HistogramTable reference = Bin(src, axes, 1, InOrder);
   std::int64_t total = reference.Skipped + reference.OutOfRange;
   for (std::int64_t c : reference.Counts)
   {
@@ -174,13 +180,33 @@ void TestSlabsAndDeterminism()
   ETF_CHECK(reference.Skipped == static_cast<std::int64_t>((voxels + 96) / 97));
   for (int tables : { 2, 3, 8, 64 })
   {
-    for (bool reversed : { false, true })
+    for (auto parallelFor : { InOrder, Reversed, Threaded })
     {
-      const etf::HistogramTable t = BinInGroups(src, axes, tables, reversed);
+      const etf::HistogramTable t = Bin(src, axes, tables, parallelFor);
       ETF_CHECK(t.Counts == reference.Counts && t.Skipped == reference.Skipped && t.OutOfRange == reference.OutOfRange);
       ETF_CHECK(std::memcmp(t.Sums.data(), reference.Sums.data(), sizeof(double) * t.Sums.size()) == 0);
     }
   }
+}
+
+void TestMergeAndClear()
+{
+  etf::HistogramTable total, slab;
+  total.Allocate(4, 0);
+  slab.Allocate(4, 4);
+  NoiseSource src{ { 3, 1, 1 }, { 0.1, 0.9, 0.8 }, { 0.1, 0.2, 0.3 } };
+  etf::HistogramAxis axes[2];
+  etf::MakeHistogramAxis(0.0, 1.0, 2, axes[0]);
+  etf::MakeHistogramAxis(0.0, 1.0, 2, axes[1]);
+  for (int round = 0; round < 2; ++round)
+  {
+    etf::AccumulateHistogram(src, 0, 1, axes, slab);
+    ETF_CHECK(slab.Touched.size() == 2 && slab.Counts[0] == 1 && slab.Counts[1] == 2);
+    total.MergeAndClear(slab);
+    ETF_CHECK(slab.Touched.empty() && slab.Counts[0] == 0 && slab.Counts[1] == 0 && slab.Sums[2] == 0.0);
+  }
+  ETF_CHECK(total.Counts[0] == 2 && total.Counts[1] == 4 && total.Touched.size() == 2);
+  ETF_CHECK(total.Sums[2] == (0.9 + 0.8) + (0.9 + 0.8) && total.Sums[3] == (0.2 + 0.3) + (0.2 + 0.3));
 }
 
 void TestRange()
@@ -191,6 +217,8 @@ void TestRange()
   etf::AccumulateRange(src, 0, 1, a);
   etf::AccumulateRange(src, 1, 2, b);
   a.Merge(b);
+  const etf::FeatureRange c = etf::ComputeFeatureRange(src, etf::MakeSlabPartition(2), Threaded);
+  ETF_CHECK(c.Valid == 3 && c.Minimum[0] == -3.0 && c.Maximum[1] == 2.0);
   ETF_CHECK(a.Valid == 3 && a.Skipped == 1);
   ETF_CHECK(a.Minimum[0] == -3.0 && a.Maximum[0] == 4.0 && a.Minimum[1] == 0.25 && a.Maximum[1] == 2.0);
   double constant[2] = { 7.0, 7.0 };
@@ -204,6 +232,7 @@ int main()
   TestBinIndex();
   TestAxisProblems();
   TestSlabsAndDeterminism();
+  TestMergeAndClear();
   TestRange();
   return ETF_TEST_RESULT();
 }

@@ -9,7 +9,8 @@ if (NOT result EQUAL 0)
   message(FATAL_ERROR "static configure failed:\n${output}${errors}")
 endif ()
 set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestFeatureHistogram TestGreedyMixtureFitter
-  TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction)
+  TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction
+  ETFFiltersHistogram ETFFiltersMixture)
 execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target ${targets}
   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 if (NOT result EQUAL 0)

@@ -4,9 +4,10 @@
     from vtketf import vtkEllipsoidalGaussianVolumeMapper
 
 The package gathers the wrapped modules, in pipeline order:
-vtketfCommonTransferFunction (the ETF set), vtketfFiltersMixture (histogram
-and greedy EM), vtketfRenderingVolume (the GPU mapper), vtketfRenderingReference
-(the CPU reference) and, where built, vtketfRenderingHeadless (EGL window).
+vtketfCommonTransferFunction (the ETF set), vtketfFiltersHistogram (the
+feature histogram), vtketfFiltersMixture (greedy EM on it),
+vtketfRenderingVolume (the GPU mapper), vtketfRenderingReference (the CPU
+reference) and, where built, vtketfRenderingHeadless (EGL window).
 """
 # The VTK classes these modules derive from must be registered first.
 import vtkmodules.vtkCommonDataModel  # noqa: F401
@@ -15,6 +16,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
 from .vtketfCommonTransferFunction import *  # noqa: F401,F403
+from .vtketfFiltersHistogram import *  # noqa: F401,F403
 from .vtketfFiltersMixture import *  # noqa: F401,F403
 from .vtketfRenderingVolume import *  # noqa: F401,F403
 from .vtketfRenderingReference import *  # noqa: F401,F403

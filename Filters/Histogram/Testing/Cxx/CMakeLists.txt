@@ -1,0 +1,1 @@
+vtketf_add_cxx_tests(LINK vtketf::ETFFiltersHistogram vtketf::ETFCommonTransferFunction vtketf::Core)

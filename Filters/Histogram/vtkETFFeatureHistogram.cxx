@@ -1,0 +1,577 @@
+#include "vtkETFFeatureHistogram.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkETFFeatureSpace.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+
+#include "FeatureHistogram.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <new>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkETFFeatureHistogram);
+
+namespace
+{
+// Any two arrays / components (or tuple magnitudes); datasets in this mode are
+// small, so the virtual GetComponent is good enough.
+struct TwoFieldSource
+{
+  vtkDataArray* Arrays[2];
+  int Components[2];
+  int Dims[3];
+
+  static double FeatureOf(vtkDataArray* array, int component, vtkIdType id)
+  {
+    if (component >= 0)
+    {
+      return array->GetComponent(id, component);
+    }
+    double sum = 0.0;
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      const double v = array->GetComponent(id, c);
+      sum += v * v;
+    }
+    return std::sqrt(sum);
+  }
+
+  template <typename Visit>
+  void VisitRow(int j, int k, Visit&& visit) const
+  {
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * (j + static_cast<vtkIdType>(this->Dims[1]) * k);
+    for (int i = 0; i < this->Dims[0]; ++i)
+    {
+      const double f0 = FeatureOf(this->Arrays[0], this->Components[0], row + i);
+      const double f1 = FeatureOf(this->Arrays[1], this->Components[1], row + i);
+      visit(f0, f1, std::isfinite(f0) && std::isfinite(f1));
+    }
+  }
+};
+
+const char* ArrayName(vtkDataArray* array)
+{
+  return array->GetName() ? array->GetName() : "(unnamed)";
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+// The steps of an execution; a nested struct, so it reaches the members.
+struct vtkETFFeatureHistogram::Internals
+{
+  struct Result
+  {
+    etf::HistogramAxis Axes[2];
+    etf::HistogramTable Table;
+    // The feature space as executed: the array read named, labels set.
+    vtkNew<vtkETFFeatureSpace> Space;
+  };
+
+  // vtkSMPTools::For for the Core kernel's steps (Core/FeatureHistogram.h).
+  static void ParallelFor(int first, int last, const std::function<void(int, int)>& body)
+  {
+    vtkSMPTools::For(first, last, 1, [&](vtkIdType s0, vtkIdType s1) { body(static_cast<int>(s0), static_cast<int>(s1)); });
+  }
+
+  // Between the two steps: the bins of each axis from the (reduced) data
+  // range or the user's.
+  static bool LayOutAxes(vtkETFFeatureHistogram* self, etf::FeatureRange& range, bool rangeComputed, Result& r)
+  {
+    if (rangeComputed && !self->ReduceFeatureRange(range.Minimum, range.Maximum, range.Valid))
+    {
+      return false;
+    }
+    if (rangeComputed && range.Empty())
+    {
+      self->NumberOfSkippedVoxels = range.Skipped;
+      vtkErrorWithObjectMacro(self, "No valid voxel: all " << range.Skipped << " voxels skipped as non-finite.");
+      return false;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      double bounds[2] = { self->Range[a][0], self->Range[a][1] };
+      if (self->AutomaticRange[a])
+      {
+        bounds[0] = range.Minimum[a];
+        bounds[1] = range.Maximum[a];
+        etf::WidenDegenerateRange(bounds);
+      }
+      const etf::HistogramProblem problem = etf::MakeHistogramAxis(bounds[0], bounds[1], self->NumberOfBins[a], r.Axes[a]);
+      if (problem != etf::HistogramProblem::None)
+      {
+        vtkErrorWithObjectMacro(self, "Feature axis " << a << " (" << r.Space->GetAxisLabel(a) << "): the "
+                                                      << (self->AutomaticRange[a] ? "data" : "user") << " range ["
+                                                      << bounds[0] << ", " << bounds[1] << "] cannot be binned: "
+                                                      << etf::DescribeHistogramProblem(problem) << ".");
+        return false;
+      }
+    }
+    return true;
+  }
+
+  template <typename Source>
+  static bool Run(vtkETFFeatureHistogram* self, const Source& src, Result& r)
+  {
+    const etf::SlabPartition slabs = etf::MakeSlabPartition(src.Dims[2]);
+    const bool automatic = self->AutomaticRange[0] || self->AutomaticRange[1];
+    etf::FeatureRange range;
+    if (automatic)
+    {
+      range = etf::ComputeFeatureRange(src, slabs, ParallelFor);
+    }
+    self->UpdateProgress(0.3);
+    if (!LayOutAxes(self, range, automatic, r))
+    {
+      return false;
+    }
+    // Slab tables in use at once: what the threads can fill, within memory.
+    const std::size_t bins = static_cast<std::size_t>(r.Axes[0].Bins) * r.Axes[1].Bins;
+    const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
+    etf::ComputeHistogram(src, slabs, r.Axes, tables, r.Table, ParallelFor,
+      [self](double done) { self->UpdateProgress(0.3 + 0.7 * done); });
+    return self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
+      static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+  }
+
+  // The value array of VALUE_GRADIENT_MAGNITUDE, checked; nullptr after an error.
+  static vtkDataArray* ValueArray(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector)
+  {
+    const std::string name = self->FeatureSpace->GetArrayName(0);
+    vtkDataArray* values =
+      name.empty() ? self->GetInputArrayToProcess(0, inputVector) : input->GetPointData()->GetArray(name.c_str());
+    const int c = self->FeatureSpace->GetArrayComponent(0);
+    if (!values)
+    {
+      vtkErrorWithObjectMacro(self, "No value array: " << (name.empty() ? "the input has no point scalars or the selected array does not exist." : "no point-data array named \"" + name + "\"."));
+      return nullptr;
+    }
+    if (values->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      vtkErrorWithObjectMacro(self, "The value array " << ArrayName(values) << " has " << values->GetNumberOfTuples()
+                                                       << " tuples, not one per voxel (" << input->GetNumberOfPoints() << ").");
+      return nullptr;
+    }
+    if (c < 0 || c >= values->GetNumberOfComponents())
+    {
+      vtkErrorWithObjectMacro(self, "ValueComponent " << c << " out of range: the array has " << values->GetNumberOfComponents()
+                                                      << " components (the gradient is taken of one component, not of a magnitude).");
+      return nullptr;
+    }
+    double spacing[3];
+    input->GetSpacing(spacing);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(spacing[a] > 0.0) || !std::isfinite(0.5 / spacing[a]))
+      {
+        vtkErrorWithObjectMacro(self, "The image spacing must be positive and not so small that 1/(2h) overflows; axis "
+                                  << a << " has " << spacing[a] << ".");
+        return nullptr;
+      }
+    }
+    return values;
+  }
+
+  static bool ValueGradient(vtkETFFeatureHistogram* self, vtkImageData* input, vtkDataArray* values, Result& r)
+  {
+    int dims[3];
+    double spacing[3];
+    input->GetDimensions(dims);
+    input->GetSpacing(spacing);
+    const int nc = values->GetNumberOfComponents();
+    const int c = self->FeatureSpace->GetArrayComponent(0);
+    switch (values->GetDataType())
+    {
+      vtkTemplateMacro(return Run(self,
+        etf::ValueGradientSource<VTK_TT>(static_cast<const VTK_TT*>(values->GetVoidPointer(0)), nc, c, dims, spacing),
+        r));
+    }
+    vtkErrorWithObjectMacro(self, "Unsupported value array type " << values->GetDataTypeAsString() << ".");
+    return false;
+  }
+
+  static bool TwoFields(vtkETFFeatureHistogram* self, vtkImageData* input, Result& r)
+  {
+    TwoFieldSource src;
+    input->GetDimensions(src.Dims);
+    for (int a = 0; a < 2; ++a)
+    {
+      const std::string name = self->FeatureSpace->GetArrayName(a);
+      vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
+      const int c = self->FeatureSpace->GetArrayComponent(a);
+      if (!array)
+      {
+        vtkErrorWithObjectMacro(self, "Feature axis " << a << ": no point-data array named \"" << name << "\".");
+        return false;
+      }
+      if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+      {
+        vtkErrorWithObjectMacro(self, "Feature axis " << a << ": array \"" << name << "\" does not have one tuple per voxel.");
+        return false;
+      }
+      if (c < -1 || c >= array->GetNumberOfComponents())
+      {
+        vtkErrorWithObjectMacro(self, "Feature axis " << a << ": component " << c << " out of range (-1 for the magnitude, or 0.."
+                                                      << array->GetNumberOfComponents() - 1 << ").");
+        return false;
+      }
+      src.Arrays[a] = array;
+      src.Components[a] = c;
+    }
+    return Run(self, src, r);
+  }
+
+  // Port 0 (the image) and port 1 (one row per non-empty bin, in bin order).
+  static void FillOutputs(vtkETFFeatureHistogram* self, const Result& r, vtkImageData* image, vtkTable* samples)
+  {
+    const int n0 = r.Axes[0].Bins, n1 = r.Axes[1].Bins;
+    image->SetExtent(0, n0 - 1, 0, n1 - 1, 0, 0);
+    image->SetOrigin(r.Axes[0].Minimum + 0.5 * r.Axes[0].Width, r.Axes[1].Minimum + 0.5 * r.Axes[1].Width, 0.0);
+    image->SetSpacing(r.Axes[0].Width, r.Axes[1].Width, 1.0);
+    vtkNew<vtkDoubleArray> counts;
+    counts->SetName("Count");
+    counts->SetNumberOfTuples(static_cast<vtkIdType>(n0) * n1);
+    if (counts->GetNumberOfTuples() != static_cast<vtkIdType>(n0) * n1)
+    {
+      throw std::bad_alloc(); // VTK arrays report a failed allocation by staying empty
+    }
+    vtkNew<vtkDoubleArray> centroids[2];
+    vtkNew<vtkDoubleArray> weights;
+    vtkNew<vtkIdTypeArray> indices;
+    const char* names[2] = { "Centroid0", "Centroid1" };
+    for (int a = 0; a < 2; ++a)
+    {
+      centroids[a]->SetName(names[a]);
+    }
+    weights->SetName("Count");
+    indices->SetName("Bin");
+    for (vtkIdType b = 0; b < counts->GetNumberOfTuples(); ++b)
+    {
+      const std::int64_t c = r.Table.Counts[b];
+      counts->SetValue(b, static_cast<double>(c));
+      if (c > 0)
+      {
+        centroids[0]->InsertNextValue(r.Table.Sums[2 * b] / static_cast<double>(c));
+        centroids[1]->InsertNextValue(r.Table.Sums[2 * b + 1] / static_cast<double>(c));
+        weights->InsertNextValue(static_cast<double>(c));
+        indices->InsertNextValue(b);
+      }
+    }
+    image->GetPointData()->SetScalars(counts);
+    samples->AddColumn(centroids[0]);
+    samples->AddColumn(centroids[1]);
+    samples->AddColumn(weights);
+    samples->AddColumn(indices);
+    self->NumberOfNonEmptyBins = weights->GetNumberOfTuples();
+    for (int a = 0; a < 2; ++a)
+    {
+      self->UsedRange[a][0] = r.Axes[a].Minimum;
+      self->UsedRange[a][1] = r.Axes[a].Maximum;
+      self->BinWidths[a] = r.Axes[a].Width;
+    }
+  }
+
+  // The feature space as executed: the array read named, labels set.
+  static void ResolveFeatureSpace(vtkETFFeatureHistogram* self, vtkDataArray* values, vtkETFFeatureSpace* used)
+  {
+    used->DeepCopy(self->FeatureSpace);
+    if (values && values->GetName() && !*used->GetArrayName(0))
+    {
+      used->SetArrayName(0, values->GetName());
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      used->SetAxisLabel(a, used->GetAxisLabel(a).c_str());
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkETFFeatureHistogram::vtkETFFeatureHistogram()
+  : FeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
+  , UsedFeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkETFFeatureHistogram::~vtkETFFeatureHistogram() = default;
+
+//------------------------------------------------------------------------------
+vtkETFFeatureSpace* vtkETFFeatureHistogram::GetFeatureSpace()
+{
+  return this->FeatureSpace;
+}
+
+void vtkETFFeatureHistogram::SetFeatureSpace(vtkETFFeatureSpace* space)
+{
+  if (!space)
+  {
+    vtkErrorMacro("SetFeatureSpace: null feature space.");
+    return;
+  }
+  this->FeatureSpace->DeepCopy(space);
+}
+
+vtkETFFeatureSpace* vtkETFFeatureHistogram::GetUsedFeatureSpace()
+{
+  return this->UsedFeatureSpace;
+}
+
+vtkMTimeType vtkETFFeatureHistogram::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->FeatureSpace->GetMTime());
+}
+
+int vtkETFFeatureHistogram::GetMaximumNumberOfBinsPerAxis()
+{
+  return etf::MaximumHistogramBinsPerAxis;
+}
+
+vtkIdType vtkETFFeatureHistogram::GetMaximumNumberOfBins()
+{
+  return static_cast<vtkIdType>(etf::MaximumHistogramBins);
+}
+
+//------------------------------------------------------------------------------
+void vtkETFFeatureHistogram::SetAutomaticRange(int axis, bool automatic)
+{
+  if (axis != 0 && axis != 1)
+  {
+    vtkErrorMacro("SetAutomaticRange: axis must be 0 or 1, not " << axis << ".");
+    return;
+  }
+  if (this->AutomaticRange[axis] != automatic)
+  {
+    this->AutomaticRange[axis] = automatic;
+    this->Modified();
+  }
+}
+
+bool vtkETFFeatureHistogram::GetAutomaticRange(int axis) const
+{
+  return (axis == 0 || axis == 1) ? this->AutomaticRange[axis] : false;
+}
+
+void vtkETFFeatureHistogram::SetRange(int axis, double minimum, double maximum)
+{
+  if (axis != 0 && axis != 1)
+  {
+    vtkErrorMacro("SetRange: axis must be 0 or 1, not " << axis << ".");
+    return;
+  }
+  if (!(std::isfinite(minimum) && std::isfinite(maximum) && maximum > minimum && std::isfinite(maximum - minimum)))
+  {
+    vtkErrorMacro("SetRange: need finite minimum < maximum with a finite width, got " << minimum << ", " << maximum << ".");
+    return;
+  }
+  if (this->Range[axis][0] != minimum || this->Range[axis][1] != maximum || this->AutomaticRange[axis])
+  {
+    this->Range[axis][0] = minimum;
+    this->Range[axis][1] = maximum;
+    this->AutomaticRange[axis] = false;
+    this->Modified();
+  }
+}
+
+double* vtkETFFeatureHistogram::GetRange(int axis)
+{
+  return this->Range[axis == 1 ? 1 : 0];
+}
+
+void vtkETFFeatureHistogram::GetRange(int axis, double range[2])
+{
+  std::copy_n(this->GetRange(axis), 2, range);
+}
+
+double* vtkETFFeatureHistogram::GetUsedRange(int axis)
+{
+  return this->UsedRange[axis == 1 ? 1 : 0];
+}
+
+void vtkETFFeatureHistogram::GetUsedRange(int axis, double range[2])
+{
+  std::copy_n(this->GetUsedRange(axis), 2, range);
+}
+
+vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+bool vtkETFFeatureHistogram::ReduceFeatureRange(double*, double*, std::int64_t&)
+{
+  return true;
+}
+
+bool vtkETFFeatureHistogram::ReduceHistogram(std::int64_t*, double*, std::int64_t, std::int64_t&, std::int64_t&)
+{
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkETFFeatureHistogram::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  }
+  return 1;
+}
+
+int vtkETFFeatureHistogram::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkTable");
+  return 1;
+}
+
+int vtkETFFeatureHistogram::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Within the limits, or the smallest image: RequestData reports the error.
+  const bool valid = etf::CheckHistogramBins(this->NumberOfBins[0], this->NumberOfBins[1]) == etf::HistogramProblem::None;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, valid ? this->NumberOfBins[0] - 1 : 0, 0, valid ? this->NumberOfBins[1] - 1 : 0, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  for (int a = 0; a < 2 && valid; ++a)
+  {
+    // The automatic range is known only in RequestData; this is a guess.
+    const double* r = this->AutomaticRange[a] ? this->UsedRange[a] : this->Range[a];
+    spacing[a] = (r[1] - r[0]) / this->NumberOfBins[a];
+    origin[a] = r[0] + 0.5 * spacing[a];
+  }
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
+  return 1;
+}
+
+int vtkETFFeatureHistogram::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The histogram needs the whole volume, whatever piece of it is asked for
+  // (a distributed version asks for its piece plus one ghost level instead).
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkETFFeatureHistogram::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* image = vtkImageData::GetData(outputVector, 0);
+  vtkTable* samples = vtkTable::GetData(outputVector, 1);
+  image->Initialize();
+  samples->Initialize();
+  this->NumberOfSkippedVoxels = this->NumberOfOutOfRangeVoxels = this->NumberOfNonEmptyBins = 0;
+  if (!input)
+  {
+    vtkErrorMacro("No input image.");
+    return 0;
+  }
+  const etf::HistogramProblem bins = etf::CheckHistogramBins(this->NumberOfBins[0], this->NumberOfBins[1]);
+  if (bins != etf::HistogramProblem::None)
+  {
+    vtkErrorMacro("NumberOfBins " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1] << ": "
+                                  << etf::DescribeHistogramProblem(bins) << "; nothing was allocated.");
+    return 0;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || input->GetNumberOfPoints() < 1)
+  {
+    vtkErrorMacro("The input image has an empty extent.");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() < 2)
+  {
+    vtkErrorMacro("The input image has a single voxel: no distribution to histogram.");
+    return 0;
+  }
+
+  Internals::Result result;
+  try
+  {
+    bool ok = false;
+    if (this->FeatureSpace->GetMode() == vtkETFFeatureSpace::VALUE_GRADIENT_MAGNITUDE)
+    {
+      vtkDataArray* values = Internals::ValueArray(this, input, inputVector);
+      Internals::ResolveFeatureSpace(this, values, result.Space);
+      ok = values && Internals::ValueGradient(this, input, values, result);
+    }
+    else
+    {
+      Internals::ResolveFeatureSpace(this, nullptr, result.Space);
+      ok = Internals::TwoFields(this, input, result);
+    }
+    if (!ok)
+    {
+      return 0;
+    }
+    this->NumberOfSkippedVoxels = result.Table.Skipped;
+    this->NumberOfOutOfRangeVoxels = result.Table.OutOfRange;
+    Internals::FillOutputs(this, result, image, samples);
+  }
+  catch (const std::bad_alloc&)
+  {
+    image->Initialize();
+    samples->Initialize();
+    this->NumberOfNonEmptyBins = 0;
+    vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
+                                                      << " bins; use fewer bins.");
+    return 0;
+  }
+  if (this->NumberOfNonEmptyBins == 0)
+  {
+    image->Initialize();
+    samples->Initialize();
+    vtkErrorMacro("No valid voxel in range: " << this->NumberOfSkippedVoxels << " of " << input->GetNumberOfPoints()
+                                              << " skipped as non-finite, " << this->NumberOfOutOfRangeVoxels
+                                              << " out of range.");
+    return 0;
+  }
+  this->UsedFeatureSpace->DeepCopy(result.Space);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkETFFeatureHistogram::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureSpace: " << this->FeatureSpace->Describe() << "\n";
+  os << indent << "UsedFeatureSpace: " << this->UsedFeatureSpace->Describe() << "\n";
+  os << indent << "NumberOfBins: " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1] << "\n";
+  for (int a = 0; a < 2; ++a)
+  {
+    os << indent << "AutomaticRange[" << a << "]: " << (this->AutomaticRange[a] ? "On" : "Off") << "\n";
+    os << indent << "Range[" << a << "]: " << this->Range[a][0] << " " << this->Range[a][1] << "\n";
+    os << indent << "UsedRange[" << a << "]: " << this->UsedRange[a][0] << " " << this->UsedRange[a][1] << "\n";
+  }
+  os << indent << "BinWidths: " << this->BinWidths[0] << " " << this->BinWidths[1] << "\n";
+  os << indent << "NumberOfSkippedVoxels: " << this->NumberOfSkippedVoxels << "\n";
+  os << indent << "NumberOfOutOfRangeVoxels: " << this->NumberOfOutOfRangeVoxels << "\n";
+  os << indent << "NumberOfNonEmptyBins: " << this->NumberOfNonEmptyBins << "\n";
+}

@@ -1,0 +1,177 @@
+/**
+ * @class   vtkETFFeatureHistogram
+ * @brief   2D feature-space histogram of a volume, and the weighted samples
+ *          (bin centroids and counts) a mixture is fitted to
+ *
+ * Input: vtkImageData with point data. The feature space is described by a
+ * vtkETFFeatureSpace (GetFeatureSpace()), the one definition shared with the
+ * ETF set and the renderers:
+ * - VALUE_GRADIENT_MAGNITUDE (initial): axis 0 is component
+ *   GetArrayComponent(0) of the point array GetArrayName(0) or, when that name
+ *   is empty (initially), of the array chosen with SetInputArrayToProcess(0,
+ *   ...) (the active scalars by default); axis 1 is its gradient magnitude in
+ *   world units by central differences with indices clamped to the extent
+ *   (Core/FeatureSpace.h, Documentation/feature-space.md).
+ * - TWO_FIELDS: axis a is component GetArrayComponent(a) of the point array
+ *   GetArrayName(a); component -1 is the tuple magnitude.
+ *
+ * Output port 0: the histogram, vtkImageData NumberOfBins[0] x
+ * NumberOfBins[1] x 1 in feature units (origin = range minimum + half a bin,
+ * spacing = bin width), point scalars "Count" (vtkDoubleArray).
+ * Output port 1: vtkTable, one row per non-empty bin in bin order (axis 0
+ * fastest): "Centroid0", "Centroid1" (the mean features of the bin's voxels),
+ * "Count" (its voxels, vtkDoubleArray) and "Bin" (flat index b0 + n0 * b1,
+ * vtkIdTypeArray).
+ *
+ * Voxels are binned with bin b holding min + b w <= x < min + (b + 1) w and
+ * x == max in the last bin. A voxel whose value or any neighbour read by the
+ * gradient is not finite is skipped (GetNumberOfSkippedVoxels); with a user
+ * range, voxels outside it are counted in GetNumberOfOutOfRangeVoxels. A
+ * constant automatic axis is widened to [v - 0.5, v + 0.5].
+ *
+ * Limits, checked before anything is allocated: at most
+ * GetMaximumNumberOfBinsPerAxis() (65536) bins per axis and
+ * GetMaximumNumberOfBins() (4,194,304 = 2048 x 2048) in all, which keeps
+ * the filter's working memory under about 350 MiB (Core/FeatureHistogram.h).
+ * A range whose bound is not finite (e.g. a gradient that overflows a double:
+ * values near 1e308, or a spacing of 1e-300), whose width overflows (e.g.
+ * [-1e308, 1e308]) or whose bins are too narrow to index is an error too.
+ * Every error gives vtkErrorMacro and empty outputs on both ports; running
+ * out of memory (std::bad_alloc) is caught and reported the same way.
+ *
+ * Reproducibility: the counts and the centroids are the same bit for bit
+ * whatever the number of threads (vtkSMPTools): the z-slices are binned in
+ * fixed slabs whose sums are added in slab order (Core/FeatureHistogram.h).
+ *
+ * Distributed use (for later, issue 11): the range and the counts are
+ * separate steps with a hook after each (ReduceFeatureRange,
+ * ReduceHistogram), so a parallel subclass can reduce the ranges (min/max,
+ * exact) before binning and the counts (exact) and sums after. It must also
+ * leave out ghost points so that each point is counted once.
+ */
+#ifndef vtkETFFeatureHistogram_h
+#define vtkETFFeatureHistogram_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h"                 // For the feature spaces
+#include "vtketfFiltersHistogramModule.h" // For export macro
+
+#include <cstdint> // For the reduction hooks
+#include <memory>  // For std::unique_ptr
+
+class vtkETFFeatureSpace;
+class vtkTable;
+
+class VTKETFFILTERSHISTOGRAM_EXPORT vtkETFFeatureHistogram : public vtkImageAlgorithm
+{
+public:
+  /** Create a histogram filter with 256 x 256 bins and automatic ranges. */
+  static vtkETFFeatureHistogram* New();
+  vtkTypeMacro(vtkETFFeatureHistogram, vtkImageAlgorithm);
+  /** Print the settings and the counts of the last execution. */
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The feature space to histogram (never null; edit it in place). Its axis
+   * labels do not matter here.
+   */
+  vtkETFFeatureSpace* GetFeatureSpace();
+  /** Copy a feature-space description into GetFeatureSpace(). */
+  void SetFeatureSpace(vtkETFFeatureSpace* space);
+  /**
+   * The feature space of the last successful execution: GetFeatureSpace()
+   * with the array actually read named (e.g. the active scalars' name) and
+   * axis labels naming the arrays, e.g. "value (density)". Never null.
+   */
+  vtkETFFeatureSpace* GetUsedFeatureSpace();
+
+  /** Number of bins per feature axis (checked at execution). Initial value 256 x 256. */
+  vtkSetVector2Macro(NumberOfBins, int);
+  /** Number of bins per feature axis. */
+  vtkGetVector2Macro(NumberOfBins, int);
+  /** The most bins allowed on one axis: 65536. */
+  static int GetMaximumNumberOfBinsPerAxis();
+  /** The most bins allowed in all (NumberOfBins[0] * NumberOfBins[1]): 4,194,304. */
+  static vtkIdType GetMaximumNumberOfBins();
+
+  /**
+   * On (initially, for both axes): the range of an axis is the data range of
+   * the valid voxels. SetRange turns it off for that axis.
+   */
+  void SetAutomaticRange(int axis, bool automatic) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** Whether an axis takes its range from the data. */
+  bool GetAutomaticRange(int axis) const VTK_EXPECTS(0 <= axis && axis < 2);
+  /**
+   * A fixed range for an axis (finite, minimum < maximum, finite width; else
+   * vtkErrorMacro and nothing changes); turns AutomaticRange off for it.
+   */
+  void SetRange(int axis, double minimum, double maximum) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The fixed range of an axis (used when AutomaticRange is off), as (min, max). */
+  double* GetRange(int axis) VTK_SIZEHINT(2) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The fixed range of an axis, copied into range. */
+  void GetRange(int axis, double range[2]) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The range an axis had at the last execution, as (min, max). */
+  double* GetUsedRange(int axis) VTK_SIZEHINT(2) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The range an axis had at the last execution, copied into range. */
+  void GetUsedRange(int axis, double range[2]) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The bin widths of the last execution, as (w0, w1). */
+  vtkGetVector2Macro(BinWidths, double);
+
+  /** Voxels left out at the last execution because a feature was not finite. */
+  vtkGetMacro(NumberOfSkippedVoxels, vtkIdType);
+  /** Valid voxels outside a user range at the last execution. */
+  vtkGetMacro(NumberOfOutOfRangeVoxels, vtkIdType);
+  /** Non-empty bins at the last execution (the rows of port 1). */
+  vtkGetMacro(NumberOfNonEmptyBins, vtkIdType);
+
+  /** The weighted samples of port 1. */
+  vtkTable* GetSamplesOutput();
+
+  /** Includes the feature space's MTime. */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkETFFeatureHistogram();
+  ~vtkETFFeatureHistogram() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Called with this piece's feature range (automatic axes only are used)
+   * and its number of valid voxels before the bins are laid out; a
+   * distributed subclass reduces them (min, max, sum) over all pieces, empty
+   * ones included. Returns false to fail the execution. Serial: true.
+   */
+  virtual bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid);
+  /**
+   * Called with this piece's counts and per-bin feature sums (2 per bin) and
+   * its skipped and out-of-range counts after binning; a distributed
+   * subclass sums them over all pieces (the sums in a fixed piece order, to
+   * stay reproducible). Returns false to fail the execution. Serial: true.
+   */
+  virtual bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
+    std::int64_t& outOfRange);
+
+  int NumberOfBins[2] = { 256, 256 };
+  bool AutomaticRange[2] = { true, true };
+  double Range[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
+  double UsedRange[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
+  double BinWidths[2] = { 1.0, 1.0 };
+  vtkIdType NumberOfSkippedVoxels = 0;
+  vtkIdType NumberOfOutOfRangeVoxels = 0;
+  vtkIdType NumberOfNonEmptyBins = 0;
+  vtkSmartPointer<vtkETFFeatureSpace> FeatureSpace;
+  vtkSmartPointer<vtkETFFeatureSpace> UsedFeatureSpace;
+
+private:
+  vtkETFFeatureHistogram(const vtkETFFeatureHistogram&) = delete;
+  void operator=(const vtkETFFeatureHistogram&) = delete;
+
+  struct Internals;
+};
+
+#endif
