@@ -1,5 +1,5 @@
 // Foundation benchmark on the Engine CT (256x256x128 uint8):
-//  (a) the (value, gradient magnitude) histogram of vtkGMMHistogramFilter
+//  (a) the (value, gradient magnitude) histogram (vtkETFFeatureHistogram)
 //      against VTK's stock pipeline for the same bins (vtkImageCast to float ->
 //      vtkImageGradientMagnitude -> vtkImageAppendComponents ->
 //      vtkImageAccumulate, range from the gradient's scalar range), median of 5;
@@ -10,6 +10,7 @@
 // Usage: BenchmarkFoundation <Data dir> <output dir>
 // Writes <out>/foundation.csv, <out>/engine_features.npy (float32, N x 2, all
 // voxels), <out>/engine_histogram.csv and <out>/engine_mixtures.csv.
+#include "vtkETFFeatureHistogram.h"
 #include "vtkGMMHistogramFilter.h"
 
 #include "vtkDataArray.h"
@@ -148,11 +149,11 @@ int main(int argc, char* argv[])
   std::cout << "Engine: " << engine->GetNumberOfPoints() << " voxels, SMP backend "
             << vtkSMPTools::GetBackend() << ", " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads\n";
 
-  // (a) Histogram: ours (histogram only, no fit) vs the stock pipeline.
-  vtkNew<vtkGMMHistogramFilter> filter;
+  // (a) Histogram: ours (vtkETFFeatureHistogram, what vtkGMMHistogramFilter
+  // runs before the fit) vs the stock pipeline.
+  vtkNew<vtkETFFeatureHistogram> filter;
   filter->SetInputData(engine);
   filter->SetNumberOfBins(bins, bins);
-  filter->FitMixtureOff();
   double oursCpu = 0.0, stockCpu = 0.0;
   const double ours = MedianOf(
     runs,
@@ -163,10 +164,9 @@ int main(int argc, char* argv[])
     oursCpu);
 
   // The same with the range given (no range pass), to split the cost.
-  vtkNew<vtkGMMHistogramFilter> ranged;
+  vtkNew<vtkETFFeatureHistogram> ranged;
   ranged->SetInputData(engine);
   ranged->SetNumberOfBins(bins, bins);
-  ranged->FitMixtureOff();
   {
     double r[2];
     filter->GetUsedRange(0, r);
@@ -224,9 +224,14 @@ int main(int argc, char* argv[])
 
   // (b) Greedy EM on the histogram.
   // Exactly the samples the filter fits (bin centroids weighted by counts).
-  const etf::WeightedSamples samples = filter->GetHistogramSamples();
+  vtkNew<vtkGMMHistogramFilter> gmm;
+  gmm->SetInputData(engine);
+  gmm->SetNumberOfBins(bins, bins);
+  gmm->FitMixtureOff();
+  gmm->Update();
+  const etf::WeightedSamples samples = gmm->GetHistogramSamples();
   double binWidths[2];
-  filter->GetBinWidths(binWidths);
+  gmm->GetBinWidths(binWidths);
   const Eigen::VectorXd widths = Eigen::Vector2d(binWidths[0], binWidths[1]);
   etf::GreedySettings settings;
   settings.Criterion = etf::ComponentCountCriterion::Fixed;

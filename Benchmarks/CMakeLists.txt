@@ -4,7 +4,7 @@
 # benchmark_sklearn.py compares the fitted mixtures with scikit-learn.
 add_executable(BenchmarkFoundation BenchmarkFoundation.cxx)
 target_link_libraries(BenchmarkFoundation PRIVATE
-  vtketf::ETFFiltersMixture vtketf::Core
+  vtketf::ETFFiltersHistogram vtketf::ETFFiltersMixture vtketf::Core
   VTK::IOImage VTK::ImagingGeneral VTK::ImagingMath VTK::ImagingStatistics VTK::ImagingCore)
 
 # Rendering: error vs frame time against the CPU reference (BenchmarkRendering.cxx);

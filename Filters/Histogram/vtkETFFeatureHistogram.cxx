@@ -168,7 +168,7 @@ struct vtkETFFeatureHistogram::Internals
     if (c < 0 || c >= values->GetNumberOfComponents())
     {
       vtkErrorWithObjectMacro(self, "ValueComponent " << c << " out of range: the array has " << values->GetNumberOfComponents()
-                                                      << " components (the gradient is taken of one component, not of a magnitude).");
+                                                      << " component(s) (the gradient is taken of one component, not of a magnitude).");
       return nullptr;
     }
     double spacing[3];

@@ -1,47 +1,75 @@
 /**
  * @class   vtkGMMHistogramFilter
- * @brief   2D feature-space histogram of a volume and its greedy-EM Gaussian mixture
+ * @brief   2D feature-space histogram of a volume and its greedy-EM Gaussian
+ *          mixture, as a table and as an ETF set on the pipeline
  *
- * Input: vtkImageData with point data. The feature space is, by default,
- * (scalar value, gradient magnitude): the value is the voxel value in data
- * units (array from SetInputArrayToProcess(0, ...), active scalars by default,
- * component ValueComponent) and the gradient is taken by central differences
- * in world units with indices clamped to the extent (the exact definition is
- * in Core/FeatureSpace.h and Documentation/feature-space.md; the renderer uses
- * the same). In TwoFields mode the two axes are any two point-data arrays or
- * array components (SetFeatureArray(axis, name, component), component -1 for
- * the magnitude).
+ * The one filter users apply: it computes the histogram with an internal
+ * vtkETFFeatureHistogram (whose settings it exposes: feature space, bins,
+ * ranges) and fits a Gaussian mixture to the histogram's weighted samples
+ * (each non-empty bin's feature centroid weighted by its voxel count) by
+ * greedy EM with covariance floor etf::BinCovarianceFloor(bin widths). The
+ * histogram is recomputed only when the input or a histogram setting
+ * changes; a change of a fit setting or of the input model refits only.
  *
- * Output port 0: the histogram as vtkImageData NumberOfBins[0] x
- * NumberOfBins[1] x 1 in feature units (origin = range min + half a bin,
- * spacing = bin width), point scalars "Count" (vtkDoubleArray).
- * Output port 1: vtkTable, one row per mixture component, columns Weight,
- * Mean0, Mean1, Cov00, Cov01, Cov11 in feature units.
- * GetTransferFunction(): the fitted set of ETFs, owned by the filter.
+ * Input port 0 (INPUT_DATA): vtkImageData with point data (see
+ * vtkETFFeatureHistogram for the feature space, the limits on bins and
+ * ranges, skipped and out-of-range voxels).
+ * Input port 1 (INPUT_MODEL, optional): a vtkEllipsoidalGaussianTransferFunction,
+ * the input model, as VTK's statistics filters take one. It is used in
+ * MULTI_ROUND only (ONE_ROUND ignores it): the fit starts from its ETFs, its
+ * locked ETFs are kept bit for bit (centre, covariance, weight, colour,
+ * opacity, visibility) and greedy EM inserts new components around them.
+ * Since the model is a pipeline input, Update() after any edit of it refits.
+ * Its feature space must be compatible with the filter's
+ * (vtkETFFeatureSpace::IsCompatible), or the execution fails with an error.
  *
- * The mixture is fitted by greedy EM on the non-empty bins (the centroid of
- * each bin's voxel features, weighted by its count) with covariance floor etf::BinCovarianceFloor(bin widths).
+ * Output port 0 (OUTPUT_HISTOGRAM): the histogram image (vtkETFFeatureHistogram
+ * port 0: NumberOfBins[0] x NumberOfBins[1] x 1 in feature units, scalars
+ * "Count").
+ * Output port 1 (OUTPUT_COMPONENTS): vtkTable, one row per component, columns
+ * Weight, Mean0, Mean1, Cov00, Cov01, Cov11 in feature units; its field data
+ * say what produced it: "FeatureSpace" (vtkETFFeatureSpace::Describe),
+ * "FeatureMode", "FeatureArrays" and "AxisLabels" (2 strings each),
+ * "Weighting" ("VoxelCount": samples are bin centroids weighted by their
+ * voxel counts), "FittingMode", "BinWidths" (2), "UsedRange" (min0, max0,
+ * min1, max1) and "MeanLogLikelihood".
+ * Output port 2 (OUTPUT_MODEL): the fitted ETF set, a
+ * vtkEllipsoidalGaussianTransferFunction (colours automatic, peak opacity =
+ * weight, except for locked ETFs of the input model) carrying a copy of the
+ * feature space with the arrays named and axis labels, e.g. "value
+ * (density)" and "gradient magnitude (per world unit)". GetTransferFunction()
+ * returns this output; connect it with GetOutputPort(2).
  *
- * Invalid voxels (a non-finite value, or a non-finite neighbour read by the
- * gradient) are skipped and counted (GetNumberOfSkippedVoxels). Voxels outside
- * a user range are counted in GetNumberOfOutOfRangeVoxels.
+ * The outputs are data, rewritten by every execution and only there. In
+ * ONE_ROUND an execution (after any change of input or settings) therefore
+ * regenerates the output set, and edits made to it are lost, as with any
+ * VTK filter's output: edits meant to survive belong in the input model,
+ * with the ETFs to keep locked, in MULTI_ROUND. (An edit of an output does not
+ * make the filter re-execute.) Connecting port 2 back to this filter's own
+ * port 1 is a pipeline loop: copy the set (DeepCopy) into a model instead.
  *
- * Bad input (no array, wrong name, empty extent, a single voxel, no valid
- * voxel) gives vtkErrorMacro, empty outputs on both ports and an untouched
- * transfer function. A constant feature axis is not an error: its range is
- * widened to [v - 0.5, v + 0.5]. More components than non-empty bins are
- * clamped to the number of non-empty bins with a warning.
+ * The number of components is at most GetComponentLimit() (64) per fit;
+ * asking for more (or fewer than 1) is an error, not a clamp. More components
+ * than non-empty bins are clamped to the number of non-empty bins with a
+ * warning. Rendering: the GPU mapper (vtkEllipsoidalGaussianVolumeMapper)
+ * renders at most its GetMaximumNumberOfFunctions() visible ETFs (16 at the
+ * time of writing); its documentation says which are drawn beyond that. A fit
+ * above that size is still a valid set (for the CPU reference, for editing,
+ * or after hiding some ETFs).
+ *
+ * Bad input gives vtkErrorMacro (errors of the internal histogram are
+ * reported by this filter) and empty outputs on every port.
  */
 #ifndef vtkGMMHistogramFilter_h
 #define vtkGMMHistogramFilter_h
 
-#include "vtketfFiltersMixtureModule.h" // For export macro (named after LIBRARY_NAME)
+#include "vtkETFFeatureSpace.h" // For the feature-mode values
 #include "vtkImageAlgorithm.h"
-#include "vtkSmartPointer.h" // For the owned transfer function
+#include "vtketfFiltersMixtureModule.h" // For export macro (named after LIBRARY_NAME)
 
 #include <memory> // For std::unique_ptr
-#include <string> // For the feature array names
 
+class vtkAlgorithmOutput;
 class vtkEllipsoidalGaussianTransferFunction;
 class vtkTable;
 namespace etf
@@ -52,14 +80,17 @@ struct WeightedSamples;
 class VTKETFFILTERSMIXTURE_EXPORT vtkGMMHistogramFilter : public vtkImageAlgorithm
 {
 public:
+  /** Create a filter: 256 x 256 bins, up to 6 components, ONE_ROUND. */
   static vtkGMMHistogramFilter* New();
   vtkTypeMacro(vtkGMMHistogramFilter, vtkImageAlgorithm);
+  /** Print the settings, the counts of the last execution and the histogram's settings. */
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /** The feature modes are those of vtkETFFeatureSpace (same values, same meaning). */
   enum FeatureModes
   {
-    VALUE_GRADIENT_MAGNITUDE = 0,
-    TWO_FIELDS = 1
+    VALUE_GRADIENT_MAGNITUDE = vtkETFFeatureSpace::VALUE_GRADIENT_MAGNITUDE,
+    TWO_FIELDS = vtkETFFeatureSpace::TWO_FIELDS
   };
   enum FittingModes
   {
@@ -72,145 +103,199 @@ public:
     BIC = 1,
     LIKELIHOOD_GAIN = 2
   };
-
-  ///@{
-  /** Feature space. Initial value VALUE_GRADIENT_MAGNITUDE. */
-  vtkSetClampMacro(FeatureMode, int, VALUE_GRADIENT_MAGNITUDE, TWO_FIELDS);
-  vtkGetMacro(FeatureMode, int);
-  void SetFeatureModeToValueGradientMagnitude() { this->SetFeatureMode(VALUE_GRADIENT_MAGNITUDE); }
-  void SetFeatureModeToTwoFields() { this->SetFeatureMode(TWO_FIELDS); }
-  ///@}
-
-  ///@{
-  /** Component of the value array used in VALUE_GRADIENT_MAGNITUDE mode. Initial value 0. */
-  vtkSetMacro(ValueComponent, int);
-  vtkGetMacro(ValueComponent, int);
-  ///@}
-
-  ///@{
-  /**
-   * TWO_FIELDS mode: the point-data array and component of feature axis 0 or
-   * 1. A component of -1 uses the magnitude of the tuple. Initially unset.
-   */
-  void SetFeatureArray(int axis, const char* name, int component);
-  const char* GetFeatureArrayName(int axis) const;
-  int GetFeatureArrayComponent(int axis) const;
-  ///@}
-
-  ///@{
-  /** Number of bins per feature axis. Initial value 256 x 256. */
-  vtkSetVector2Macro(NumberOfBins, int);
-  vtkGetVector2Macro(NumberOfBins, int);
-  ///@}
-
-  ///@{
-  /**
-   * Range per axis. AutomaticRange (initially on for both axes) uses the data
-   * range of the valid voxels; SetRange(axis, min, max) turns it off for that
-   * axis. GetUsedRange gives the range of the last execution.
-   */
-  void SetAutomaticRange(int axis, bool automatic);
-  bool GetAutomaticRange(int axis) const;
-  void SetRange(int axis, double minimum, double maximum);
-  void GetRange(int axis, double range[2]) const;
-  void GetUsedRange(int axis, double range[2]) const;
-  ///@}
-
-  ///@{
-  /** Greedy EM settings. Initial values 6, LIKELIHOOD_GAIN, 0.02, ONE_ROUND, 1. */
-  vtkSetClampMacro(MaximumNumberOfComponents, int, 1, 64);
-  vtkGetMacro(MaximumNumberOfComponents, int);
-  vtkSetClampMacro(ComponentCountCriterion, int, FIXED, LIKELIHOOD_GAIN);
-  vtkGetMacro(ComponentCountCriterion, int);
-  void SetComponentCountCriterionToFixed() { this->SetComponentCountCriterion(FIXED); }
-  void SetComponentCountCriterionToBIC() { this->SetComponentCountCriterion(BIC); }
-  void SetComponentCountCriterionToLikelihoodGain()
+  enum InputPorts
   {
-    this->SetComponentCountCriterion(LIKELIHOOD_GAIN);
-  }
-  /** Nats per unit weight below which LIKELIHOOD_GAIN stops inserting. */
+    INPUT_DATA = 0,
+    INPUT_MODEL = 1
+  };
+  enum OutputPorts
+  {
+    OUTPUT_HISTOGRAM = 0,
+    OUTPUT_COMPONENTS = 1,
+    OUTPUT_MODEL = 2
+  };
+
+  /**
+   * The feature space to histogram and fit in (never null; edits of it count
+   * as edits of the filter). The convenience setters below write into it.
+   */
+  vtkETFFeatureSpace* GetFeatureSpace();
+  /** Copy a feature-space description into GetFeatureSpace(). */
+  void SetFeatureSpace(vtkETFFeatureSpace* space);
+  /** GetFeatureSpace()->SetMode: VALUE_GRADIENT_MAGNITUDE or TWO_FIELDS. */
+  void SetFeatureMode(int mode) VTK_EXPECTS(0 <= mode && mode <= 1);
+  /** GetFeatureSpace()->GetMode(). Initial value VALUE_GRADIENT_MAGNITUDE. */
+  int GetFeatureMode();
+  /** Set the feature mode to VALUE_GRADIENT_MAGNITUDE. */
+  void SetFeatureModeToValueGradientMagnitude() { this->SetFeatureMode(VALUE_GRADIENT_MAGNITUDE); }
+  /** Set the feature mode to TWO_FIELDS. */
+  void SetFeatureModeToTwoFields() { this->SetFeatureMode(TWO_FIELDS); }
+  /**
+   * VALUE_GRADIENT_MAGNITUDE: the component of the value array (the feature
+   * space's component of axis 0). Initial value 0.
+   */
+  void SetValueComponent(int component);
+  /** The component of the value array. */
+  int GetValueComponent();
+  /**
+   * The point-data array and component of feature axis 0 or 1 (the feature
+   * space's). Component -1 is the magnitude of the tuple (TWO_FIELDS only).
+   * In VALUE_GRADIENT_MAGNITUDE a name for axis 0 replaces the array of
+   * SetInputArrayToProcess(0, ...); initially none is set.
+   */
+  void SetFeatureArray(int axis, const char* name, int component) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The array name of a feature axis ("" when unset). */
+  const char* GetFeatureArrayName(int axis) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The component of a feature axis. */
+  int GetFeatureArrayComponent(int axis) VTK_EXPECTS(0 <= axis && axis < 2);
+
+  /**
+   * Bins per feature axis, within vtkETFFeatureHistogram's limits (65536 per
+   * axis, 4,194,304 in all; checked at execution). Initial value 256 x 256.
+   */
+  void SetNumberOfBins(int n0, int n1);
+  /** Bins per feature axis, as a pair. */
+  void SetNumberOfBins(const int bins[2]);
+  /** Bins per feature axis, as (n0, n1). */
+  int* GetNumberOfBins() VTK_SIZEHINT(2);
+  /** Bins per feature axis, copied into bins. */
+  void GetNumberOfBins(int bins[2]);
+  /** Whether axis takes its range from the data (initially on for both). */
+  void SetAutomaticRange(int axis, bool automatic) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** Whether axis takes its range from the data. */
+  bool GetAutomaticRange(int axis) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** A fixed range for axis (finite, min < max); turns its AutomaticRange off. */
+  void SetRange(int axis, double minimum, double maximum) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The fixed range of axis, as (min, max). */
+  double* GetRange(int axis) VTK_SIZEHINT(2) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The fixed range of axis, copied into range. */
+  void GetRange(int axis, double range[2]) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The range axis had at the last execution, as (min, max). */
+  double* GetUsedRange(int axis) VTK_SIZEHINT(2) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The range axis had at the last execution, copied into range. */
+  void GetUsedRange(int axis, double range[2]) VTK_EXPECTS(0 <= axis && axis < 2);
+  /** The bin widths of the last execution, as (w0, w1). */
+  double* GetBinWidths() VTK_SIZEHINT(2);
+  /** The bin widths of the last execution, copied into widths. */
+  void GetBinWidths(double widths[2]);
+
+  /** The most components one fit may have: 64. */
+  static int GetComponentLimit();
+  /**
+   * The number of components of a one-round fit (with FIXED), or its upper
+   * bound (BIC, LIKELIHOOD_GAIN), and the size a multi-round fit grows to.
+   * 1..GetComponentLimit(); anything else is an error and leaves the value
+   * unchanged. Initial value 6.
+   */
+  void SetMaximumNumberOfComponents(int k) VTK_EXPECTS(1 <= k && k <= 64);
+  /** The maximum number of components. */
+  vtkGetMacro(MaximumNumberOfComponents, int);
+  /** When greedy EM stops inserting: FIXED, BIC or LIKELIHOOD_GAIN (initial value); else an error. */
+  void SetComponentCountCriterion(int criterion) VTK_EXPECTS(0 <= criterion && criterion <= 2);
+  /** When greedy EM stops inserting: FIXED, BIC or LIKELIHOOD_GAIN. */
+  vtkGetMacro(ComponentCountCriterion, int);
+  /** Insert exactly MaximumNumberOfComponents components (or the number to insert). */
+  void SetComponentCountCriterionToFixed() { this->SetComponentCountCriterion(FIXED); }
+  /** Stop when the BIC of the samples stops falling. */
+  void SetComponentCountCriterionToBIC() { this->SetComponentCountCriterion(BIC); }
+  /** Stop when the mean log-likelihood gains less than MinimumLikelihoodGain. */
+  void SetComponentCountCriterionToLikelihoodGain() { this->SetComponentCountCriterion(LIKELIHOOD_GAIN); }
+  /** Nats per unit weight below which LIKELIHOOD_GAIN stops inserting. Initial value 0.02. */
   vtkSetMacro(MinimumLikelihoodGain, double);
+  /** Nats per unit weight below which LIKELIHOOD_GAIN stops inserting. */
   vtkGetMacro(MinimumLikelihoodGain, double);
-  vtkSetClampMacro(FittingMode, int, ONE_ROUND, MULTI_ROUND);
+  /** ONE_ROUND (initial value) fits from scratch; MULTI_ROUND grows the input model; else an error. */
+  void SetFittingMode(int mode) VTK_EXPECTS(0 <= mode && mode <= 1);
+  /** ONE_ROUND or MULTI_ROUND. */
   vtkGetMacro(FittingMode, int);
+  /** Fit from scratch at every execution (the input model is ignored). */
   void SetFittingModeToOneRound() { this->SetFittingMode(ONE_ROUND); }
+  /** Grow the input model (locked ETFs kept) at every execution. */
   void SetFittingModeToMultiRound() { this->SetFittingMode(MULTI_ROUND); }
+  /** Seed of greedy EM's candidate sampling (fits are reproducible). Initial value 1. */
   vtkSetMacro(Seed, unsigned int);
+  /** Seed of greedy EM's candidate sampling. */
   vtkGetMacro(Seed, unsigned int);
-  ///@}
-
-  ///@{
   /**
-   * Off: compute the histogram only (port 1 empty, transfer function
-   * untouched, InsertComponents still works on the histogram). Initial value on.
+   * MULTI_ROUND: 0 (initial value) grows the input model to
+   * MaximumNumberOfComponents under ComponentCountCriterion (or only refits
+   * its unlocked ETFs when it has that many already); n > 0 inserts exactly
+   * n components into it whatever the criterion (fewer, with a warning, when
+   * the bins or GetComponentLimit() leave no room). 0..GetComponentLimit().
    */
+  void SetNumberOfComponentsToInsert(int n) VTK_EXPECTS(0 <= n && n <= 64);
+  /** The number of components a multi-round execution inserts (0: grow by criterion). */
+  vtkGetMacro(NumberOfComponentsToInsert, int);
+  /**
+   * Convenience for editing: SetFittingModeToMultiRound(),
+   * SetNumberOfComponentsToInsert(n), Update(); the input model (none: an
+   * empty one) stays as it is and the output set holds it plus the new
+   * components. Returns how many were inserted (0 when the update failed).
+   */
+  int InsertComponents(int n) VTK_EXPECTS(1 <= n && n <= 64);
+
+  /** Off: the histogram only, ports 1 and 2 empty. Initial value on. */
   vtkSetMacro(FitMixture, bool);
+  /** Whether the mixture is fitted. */
   vtkGetMacro(FitMixture, bool);
-  vtkBooleanMacro(FitMixture, bool);
-  ///@}
+  /** Fit the mixture (the initial setting). */
+  void FitMixtureOn() { this->SetFitMixture(true); }
+  /** Compute the histogram only. */
+  void FitMixtureOff() { this->SetFitMixture(false); }
 
-  /** The fitted ETFs; owned by the filter, replaced or extended by RequestData. */
+  /** Set the input model (port 1) to a data object; nullptr removes it. */
+  void SetInputModel(vtkEllipsoidalGaussianTransferFunction* model);
+  /** Connect the input model (port 1) to an algorithm's output; nullptr removes it. */
+  void SetInputModelConnection(vtkAlgorithmOutput* output);
+  /** The input model (nullptr when none is connected). */
+  vtkEllipsoidalGaussianTransferFunction* GetInputModel();
+
+  /** The fitted ETF set: the data object of output port 2 (owned by the pipeline). */
   vtkEllipsoidalGaussianTransferFunction* GetTransferFunction();
-
-  /**
-   * Insert n components into the current (possibly user-edited) transfer
-   * function with greedy EM on the cached histogram, without re-executing the
-   * pipeline. Locked ETFs are kept exactly. Returns the number inserted (0 and
-   * vtkErrorMacro when there is no histogram yet).
-   */
-  int InsertComponents(int n);
-
-  /** The mixture table of port 1. */
+  /** The component table: the data object of output port 1. */
   vtkTable* GetTableOutput();
 
-  ///@{
-  /** Counts from the last execution. */
-  vtkGetMacro(NumberOfSkippedVoxels, vtkIdType);
-  vtkGetMacro(NumberOfOutOfRangeVoxels, vtkIdType);
-  vtkGetMacro(NumberOfNonEmptyBins, vtkIdType);
-  /** Mean log-likelihood per unit weight of the fitted mixture on the bins. */
+  /** Voxels skipped at the last execution (a feature not finite). */
+  vtkIdType GetNumberOfSkippedVoxels();
+  /** Valid voxels outside a user range at the last execution. */
+  vtkIdType GetNumberOfOutOfRangeVoxels();
+  /** Non-empty bins (the fitted samples) at the last execution. */
+  vtkIdType GetNumberOfNonEmptyBins();
+  /** Mean log-likelihood per unit weight of the fitted mixture on the samples. */
   vtkGetMacro(MeanLogLikelihood, double);
-  ///@}
+
+  /** Includes the feature space's MTime. */
+  vtkMTimeType GetMTime() override;
 
 #ifndef __VTK_WRAP__
   /**
    * The samples the mixture is fitted to (one per non-empty bin: its voxels'
-   * feature centroid, weighted by its count) and their bin widths, from the
-   * last execution; for benchmarks and for fitting outside the pipeline.
+   * feature centroid, weighted by its count) from the last execution; for
+   * benchmarks and for fitting outside the pipeline.
    */
   const etf::WeightedSamples& GetHistogramSamples() const;
-  void GetBinWidths(double widths[2]) const;
 #endif
 
 protected:
   vtkGMMHistogramFilter();
   ~vtkGMMHistogramFilter() override;
 
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  virtual int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int FeatureMode = VALUE_GRADIENT_MAGNITUDE;
-  int ValueComponent = 0;
-  std::string FeatureArrayNames[2];
-  int FeatureArrayComponents[2] = { 0, 0 };
-  int NumberOfBins[2] = { 256, 256 };
-  bool AutomaticRange[2] = { true, true };
-  double Range[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
-  double UsedRange[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
   int MaximumNumberOfComponents = 6;
   int ComponentCountCriterion = LIKELIHOOD_GAIN;
   double MinimumLikelihoodGain = 0.02;
   int FittingMode = ONE_ROUND;
   unsigned int Seed = 1;
+  int NumberOfComponentsToInsert = 0;
   bool FitMixture = true;
-  vtkIdType NumberOfSkippedVoxels = 0;
-  vtkIdType NumberOfOutOfRangeVoxels = 0;
-  vtkIdType NumberOfNonEmptyBins = 0;
   double MeanLogLikelihood = 0.0;
-  vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> TransferFunction;
 
 private:
   vtkGMMHistogramFilter(const vtkGMMHistogramFilter&) = delete;

@@ -1,1 +1,1 @@
-vtketf_add_cxx_tests(LINK vtketf::ETFFiltersMixture vtketf::ETFCommonTransferFunction vtketf::Core)
+vtketf_add_cxx_tests(LINK vtketf::ETFFiltersMixture vtketf::ETFFiltersHistogram vtketf::ETFCommonTransferFunction vtketf::Core)

@@ -1,7 +1,8 @@
 // vtkGMMHistogramFilter against references computed here, independently:
 // a brute-force histogram (plain loops), an analytic gradient on a linear ramp
 // with anisotropic spacing, known clusters, two-field mode, and a locked ETF
-// kept bit-identical through InsertComponents and a multi-round update.
+// of an input model kept bit-identical through InsertComponents and a
+// multi-round update.
 #include "vtkGMMHistogramFilter.h"
 
 #include "vtkDataArray.h"
@@ -14,6 +15,8 @@
 #include "vtkTable.h"
 
 #include "FeatureSpace.h"
+#include "etfTestUtilities.h"
+#include "etfTransferFunctionSnapshot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,17 +28,6 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures;
-  }
-}
-
 bool Near(double a, double b, double tolerance)
 {
   return std::abs(a - b) <= tolerance;
@@ -96,17 +88,17 @@ std::vector<long> BruteForceHistogram(const std::vector<double>& f0, const std::
   return counts;
 }
 
-void CompareHistogram(vtkImageData* histogram, const std::vector<long>& reference, int n0, int n1,
-  double range[2][2], long voxels, const std::string& label)
+void CompareCounts(vtkImageData* histogram, const std::vector<long>& reference, int n0, int n1,
+  double range[2][2], long voxels)
 {
   int dims[3];
   histogram->GetDimensions(dims);
-  Check(dims[0] == n0 && dims[1] == n1 && dims[2] == 1, label + ": histogram dimensions");
+  ETF_CHECK(dims[0] == n0 && dims[1] == n1 && dims[2] == 1);
   vtkDataArray* counts = histogram->GetPointData()->GetArray("Count");
-  Check(counts != nullptr && histogram->GetPointData()->GetScalars() == counts, label + ": Count scalars");
+  ETF_CHECK(counts != nullptr && histogram->GetPointData()->GetScalars() == counts);
   if (!counts || counts->GetNumberOfTuples() != static_cast<vtkIdType>(reference.size()))
   {
-    Check(false, label + ": Count size");
+    ETF_CHECK(counts && counts->GetNumberOfTuples() == static_cast<vtkIdType>(reference.size()));
     return;
   }
   double total = 0.0;
@@ -116,17 +108,31 @@ void CompareHistogram(vtkImageData* histogram, const std::vector<long>& referenc
     total += counts->GetComponent(static_cast<vtkIdType>(b), 0);
     wrong += counts->GetComponent(static_cast<vtkIdType>(b), 0) != static_cast<double>(reference[b]);
   }
-  Check(total == static_cast<double>(voxels), label + ": total count = voxel count");
-  Check(wrong == 0, label + ": " + std::to_string(wrong) + " bins differ from the brute-force histogram");
+  ETF_CHECK(total == static_cast<double>(voxels));
+  if (wrong != 0)
+  {
+    std::cerr << wrong << " bins differ from the brute-force histogram\n";
+  }
+  ETF_CHECK(wrong == 0);
   double origin[3], spacing[3];
   histogram->GetOrigin(origin);
   histogram->GetSpacing(spacing);
   for (int a = 0; a < 2; ++a)
   {
     const double w = (range[a][1] - range[a][0]) / (a == 0 ? n0 : n1);
-    Check(Near(spacing[a], w, 1e-12 * std::max(1.0, w)), label + ": spacing = bin width, axis " + std::to_string(a));
-    Check(Near(origin[a], range[a][0] + 0.5 * w, 1e-12 * std::max(1.0, std::abs(range[a][0]) + w)),
-      label + ": origin = min + half a bin, axis " + std::to_string(a));
+    ETF_CHECK_NEAR(spacing[a], w, 1e-12 * std::max(1.0, w));
+    ETF_CHECK_NEAR(origin[a], range[a][0] + 0.5 * w, 1e-12 * std::max(1.0, std::abs(range[a][0]) + w));
+  }
+}
+
+void CompareHistogram(vtkImageData* histogram, const std::vector<long>& reference, int n0, int n1,
+  double range[2][2], long voxels, const std::string& label)
+{
+  const int failures = etf_test::FailureCount();
+  CompareCounts(histogram, reference, n0, n1, range, voxels);
+  if (etf_test::FailureCount() != failures)
+  {
+    std::cerr << "  (comparing the histogram: " << label << ")\n";
   }
 }
 
@@ -161,13 +167,13 @@ void TestBruteForceHistogram()
   filter->SetMaximumNumberOfComponents(3);
   filter->Update();
   CompareHistogram(filter->GetOutput(), reference, n0, n1, range, static_cast<long>(f0.size()), "brute force");
-  Check(filter->GetNumberOfSkippedVoxels() == 0, "brute force: no skipped voxel");
+  ETF_CHECK(filter->GetNumberOfSkippedVoxels() == 0);
   long nonEmpty = 0;
   for (long c : reference)
   {
     nonEmpty += c > 0;
   }
-  Check(filter->GetNumberOfNonEmptyBins() == nonEmpty, "brute force: non-empty bin count");
+  ETF_CHECK(filter->GetNumberOfNonEmptyBins() == nonEmpty);
 
   // A user range on axis 0 that leaves voxels out: they are counted, not binned.
   filter->SetRange(0, 2.0, 7.0);
@@ -177,10 +183,10 @@ void TestBruteForceHistogram()
   {
     outside += (v < 2.0 || v > 7.0);
   }
-  Check(filter->GetNumberOfOutOfRangeVoxels() == outside, "user range: out-of-range voxel count");
+  ETF_CHECK(filter->GetNumberOfOutOfRangeVoxels() == outside);
   double used[2];
   filter->GetUsedRange(0, used);
-  Check(used[0] == 2.0 && used[1] == 7.0, "user range used");
+  ETF_CHECK(used[0] == 2.0 && used[1] == 7.0);
 }
 
 //------------------------------------------------------------------------------
@@ -229,7 +235,11 @@ void TestGradientDefinitionOnRamp()
         wrong += !valid || magnitude != expected ||
           etf::GradientMagnitude(g[0], g[1], g[2]) != magnitude;
       }
-  Check(wrong == 0, "ramp: " + std::to_string(wrong) + " voxels differ from the analytic gradient magnitude");
+  if (wrong != 0)
+  {
+    std::cerr << wrong << " voxels differ from the analytic gradient magnitude\n";
+  }
+  ETF_CHECK(wrong == 0);
 
   // Through the filter: the interior voxels fall in the bin of sqrt(14).
   vtkNew<vtkGMMHistogramFilter> filter;
@@ -241,11 +251,10 @@ void TestGradientDefinitionOnRamp()
   vtkDataArray* counts = filter->GetOutput()->GetPointData()->GetScalars();
   const int interiorBin = static_cast<int>(std::sqrt(14.0) / 4.0 * 4000);
   const double interior = (d[0] - 2) * (d[1] - 2) * (d[2] - 2);
-  Check(counts && counts->GetComponent(interiorBin, 0) == interior,
-    "ramp: interior voxels in the bin of |g| = sqrt(14)");
+  ETF_CHECK(counts && counts->GetComponent(interiorBin, 0) == interior);
   // All eight corners: sqrt(0.25 + 2.25 + 1) = sqrt(3.5).
   const int cornerBin = static_cast<int>(std::sqrt(3.5) / 4.0 * 4000);
-  Check(counts && counts->GetComponent(cornerBin, 0) == 8.0, "ramp: 8 corners in the bin of sqrt(3.5)");
+  ETF_CHECK(counts && counts->GetComponent(cornerBin, 0) == 8.0);
 }
 
 //------------------------------------------------------------------------------
@@ -271,17 +280,18 @@ vtkSmartPointer<vtkImageData> MakeThreeMaterialVolume()
   return image;
 }
 
-void CheckTable(vtkGMMHistogramFilter* filter, const std::string& label)
+// The table: documented columns, one row per ETF equal to it, weights sum to 1.
+void CheckTableRows(vtkGMMHistogramFilter* filter)
 {
   vtkTable* table = filter->GetTableOutput();
   vtkEllipsoidalGaussianTransferFunction* tf = filter->GetTransferFunction();
   const char* names[6] = { "Weight", "Mean0", "Mean1", "Cov00", "Cov01", "Cov11" };
   for (const char* name : names)
   {
-    Check(table->GetColumnByName(name) != nullptr, label + ": table column " + name);
+    ETF_CHECK(table->GetColumnByName(name) != nullptr);
   }
-  Check(table->GetNumberOfColumns() == 6, label + ": 6 table columns");
-  Check(table->GetNumberOfRows() == tf->GetNumberOfFunctions(), label + ": one table row per ETF");
+  ETF_CHECK(table->GetNumberOfColumns() == 6);
+  ETF_CHECK(table->GetNumberOfRows() == tf->GetNumberOfFunctions());
   double weights = 0.0;
   for (vtkIdType r = 0; r < table->GetNumberOfRows() && r < tf->GetNumberOfFunctions(); ++r)
   {
@@ -289,14 +299,23 @@ void CheckTable(vtkGMMHistogramFilter* filter, const std::string& label)
     double c[2], s[3];
     tf->GetCenter(static_cast<int>(r), c);
     tf->GetCovariance(static_cast<int>(r), s);
-    Check(c[0] == table->GetValueByName(r, "Mean0").ToDouble() &&
-        c[1] == table->GetValueByName(r, "Mean1").ToDouble() &&
-        s[0] == table->GetValueByName(r, "Cov00").ToDouble() &&
-        s[1] == table->GetValueByName(r, "Cov01").ToDouble() &&
-        s[2] == table->GetValueByName(r, "Cov11").ToDouble(),
-      label + ": table row " + std::to_string(r) + " = ETF " + std::to_string(r));
+    const double row[5] = { c[0], c[1], s[0], s[1], s[2] };
+    for (int col = 0; col < 5; ++col)
+    {
+      ETF_CHECK(row[col] == table->GetValueByName(r, names[col + 1]).ToDouble());
+    }
   }
-  Check(Near(weights, 1.0, 1e-9), label + ": weights sum to 1");
+  ETF_CHECK_NEAR(weights, 1.0, 1e-9);
+}
+
+void CheckTable(vtkGMMHistogramFilter* filter, const std::string& label)
+{
+  const int failures = etf_test::FailureCount();
+  CheckTableRows(filter);
+  if (etf_test::FailureCount() != failures)
+  {
+    std::cerr << "  (checking the component table: " << label << ")\n";
+  }
 }
 
 void TestKnownClusters()
@@ -308,7 +327,7 @@ void TestKnownClusters()
   filter->Update();
   CheckTable(filter, "clusters");
   vtkTable* table = filter->GetTableOutput();
-  Check(table->GetNumberOfRows() >= 3, "clusters: at least 3 components");
+  ETF_CHECK(table->GetNumberOfRows() >= 3);
   // Interior voxels of a slab: noise gradient, mean |g| about 2 * 1.6 = 3.2.
   const double materials[3] = { 20.0, 100.0, 180.0 };
   for (double m : materials)
@@ -321,7 +340,7 @@ void TestKnownClusters()
           table->GetValueByName(r, "Mean1").ToDouble() < 6.0 &&
           table->GetValueByName(r, "Weight").ToDouble() > 0.15);
     }
-    Check(found, "clusters: a heavy, low-gradient component at value " + std::to_string(m));
+    ETF_CHECK(found);
   }
 }
 
@@ -371,34 +390,21 @@ void TestTwoFields()
 }
 
 //------------------------------------------------------------------------------
-struct Snapshot
+// The stored values of ETF j (a slice of the shared set snapshot).
+std::vector<double> FunctionSnapshot(vtkEllipsoidalGaussianTransferFunction* tf, int j)
 {
-  double Center[2], Covariance[3], Color[3], Opacity;
-};
-
-Snapshot Take(vtkEllipsoidalGaussianTransferFunction* tf, int j)
-{
-  Snapshot s;
-  tf->GetCenter(j, s.Center);
-  tf->GetCovariance(j, s.Covariance);
-  tf->GetColor(j, s.Color);
-  s.Opacity = tf->GetPeakOpacity(j);
-  return s;
+  const std::vector<double> all = Snapshot(tf);
+  const std::size_t per = all.size() / std::max(1, tf->GetNumberOfFunctions());
+  return std::vector<double>(all.begin() + j * per, all.begin() + (j + 1) * per);
 }
 
-bool BitIdentical(const Snapshot& a, const Snapshot& b)
-{
-  return std::memcmp(a.Center, b.Center, sizeof a.Center) == 0 &&
-    std::memcmp(a.Covariance, b.Covariance, sizeof a.Covariance) == 0 &&
-    std::memcmp(a.Color, b.Color, sizeof a.Color) == 0 && std::memcmp(&a.Opacity, &b.Opacity, sizeof a.Opacity) == 0;
-}
-
-// Index of the locked ETF bit-identical to s, or -1.
-int FindLocked(vtkEllipsoidalGaussianTransferFunction* tf, const Snapshot& s)
+// Index of the locked ETF bit-identical to s (colour, opacity, weight
+// included), or -1.
+int FindLocked(vtkEllipsoidalGaussianTransferFunction* tf, const std::vector<double>& s)
 {
   for (int j = 0; j < tf->GetNumberOfFunctions(); ++j)
   {
-    if (tf->GetLocked(j) && BitIdentical(Take(tf, j), s))
+    if (tf->GetLocked(j) && BitwiseEqual(FunctionSnapshot(tf, j), s))
     {
       return j;
     }
@@ -406,6 +412,8 @@ int FindLocked(vtkEllipsoidalGaussianTransferFunction* tf, const Snapshot& s)
   return -1;
 }
 
+// The fit's output belongs to the pipeline: the user edits a copy, locks the
+// edited ETF and gives the copy back as the input model (issue 6 point 3).
 void TestLockedThroughInsertion()
 {
   auto image = MakeThreeMaterialVolume();
@@ -414,40 +422,45 @@ void TestLockedThroughInsertion()
   filter->SetComponentCountCriterionToFixed();
   filter->SetMaximumNumberOfComponents(2);
   filter->Update();
-  vtkEllipsoidalGaussianTransferFunction* tf = filter->GetTransferFunction();
-  Check(tf->GetNumberOfFunctions() == 2, "insertion: 2 components with FIXED k = 2");
-  if (tf->GetNumberOfFunctions() < 1)
+  ETF_CHECK(filter->GetTransferFunction()->GetNumberOfFunctions() == 2);
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> model;
+  model->DeepCopy(filter->GetTransferFunction());
+  if (model->GetNumberOfFunctions() < 1)
   {
     return;
   }
-  // A user edit, then lock it: the edited ETF must survive unchanged.
-  tf->Translate(0, 1.25, 0.5);
-  tf->SetColor(0, 0.1, 0.2, 0.3);
-  tf->SetPeakOpacity(0, 0.42);
-  tf->SetLocked(0, true);
-  const Snapshot locked = Take(tf, 0);
-  const unsigned long executeTime = filter->GetOutput()->GetMTime();
+  model->Translate(0, 1.25, 0.5);
+  model->SetColor(0, 0.1, 0.2, 0.3);
+  model->SetPeakOpacity(0, 0.42);
+  model->SetLocked(0, true);
+  const std::vector<double> locked = FunctionSnapshot(model, 0);
+  const std::vector<double> modelBefore = Snapshot(model);
+  filter->SetInputModel(model);
+  const vtkMTimeType histogramTime = filter->GetOutput()->GetPointData()->GetScalars()->GetMTime();
 
   const int inserted = filter->InsertComponents(2);
-  Check(inserted == 2, "insertion: InsertComponents(2) inserted " + std::to_string(inserted));
-  Check(tf->GetNumberOfFunctions() == 4, "insertion: 4 ETFs after inserting 2");
-  Check(FindLocked(tf, locked) >= 0, "insertion: the locked ETF is bit-identical after InsertComponents");
-  Check(filter->GetOutput()->GetMTime() == executeTime, "insertion: the pipeline did not re-execute");
+  vtkEllipsoidalGaussianTransferFunction* tf = filter->GetTransferFunction();
+  ETF_CHECK(inserted == 2);
+  ETF_CHECK(tf->GetNumberOfFunctions() == 4);
+  ETF_CHECK(FindLocked(tf, locked) >= 0);
+  ETF_CHECK(BitwiseEqual(Snapshot(model), modelBefore)); // an input: never written
+  // A fit-only change: the histogram was not recomputed (the same Count array).
+  ETF_CHECK(filter->GetOutput()->GetPointData()->GetScalars()->GetMTime() == histogramTime);
   CheckTable(filter, "after InsertComponents");
 
-  // Multi-round execution grows from the edited set and keeps the lock.
-  filter->SetFittingModeToMultiRound();
+  // Multi-round growth by the criterion from the edited model keeps the lock.
+  filter->SetNumberOfComponentsToInsert(0);
   filter->SetMaximumNumberOfComponents(5);
   filter->Update();
-  Check(tf->GetNumberOfFunctions() == 5, "multi-round: grown to 5 ETFs");
-  Check(FindLocked(tf, locked) >= 0, "multi-round: the locked ETF is bit-identical");
+  ETF_CHECK(tf->GetNumberOfFunctions() == 5);
+  ETF_CHECK(FindLocked(tf, locked) >= 0);
   CheckTable(filter, "multi-round");
 
-  // One-round starts again from scratch: nothing locked remains.
+  // One-round starts again from scratch: the model is ignored.
   filter->SetFittingModeToOneRound();
   filter->SetMaximumNumberOfComponents(3);
   filter->Update();
-  Check(tf->GetNumberOfFunctions() == 3 && FindLocked(tf, locked) < 0, "one-round: refitted from scratch");
+  ETF_CHECK(tf->GetNumberOfFunctions() == 3 && FindLocked(tf, locked) < 0);
 }
 } // namespace
 
@@ -458,13 +471,7 @@ int TestGMMHistogramFilter(int, char*[])
   TestKnownClusters();
   TestTwoFields();
   TestLockedThroughInsertion();
-  if (Failures > 0)
-  {
-    std::cerr << Failures << " check(s) failed\n";
-    return 1;
-  }
-  std::cout << "TestGMMHistogramFilter passed\n";
-  return 0;
+  return ETF_TEST_RESULT();
 }
 
 int main(int argc, char* argv[])

@@ -1,6 +1,8 @@
 """vtkGMMHistogramFilter from Python on the Engine CT: the pipeline runs, the
 mixture table has one row per ETF with the documented columns, the weights sum
-to 1 and the histogram counts add up to the voxel count."""
+to 1, the histogram counts add up to the voxel count, and an edited copy of the
+fit goes back in as the input model (InsertComponents, then RemoveFunction on
+the model and Update refits)."""
 import argparse
 import os
 import sys
@@ -49,8 +51,25 @@ def main():
     voxels = reader.GetOutput().GetNumberOfPoints()
     check(total == voxels, "counts sum to the voxel count (%r vs %r)" % (total, voxels))
 
+    check(tf is gmm.GetOutputDataObject(2), "GetTransferFunction() is output port 2")
+    # Edits go into a copy that comes back as the input model (port 1).
+    model = vtkEllipsoidalGaussianTransferFunction()
+    model.DeepCopy(tf)
+    model.SetLocked(0, True)
+    model.SetColor(0, 0.1, 0.2, 0.3)
+    gmm.SetInputModel(model)
     inserted = gmm.InsertComponents(1)
     check(inserted == 1 and tf.GetNumberOfFunctions() == 5, "InsertComponents(1) from Python")
+    check(model.GetNumberOfFunctions() == 4, "the model is left as it was")
+    color = [0.0] * 3
+    locked = [j for j in range(tf.GetNumberOfFunctions()) if tf.GetLocked(j)]
+    if locked:
+        tf.GetColor(locked[0], color)
+    check(len(locked) == 1 and color == [0.1, 0.2, 0.3], "the locked ETF keeps its colour")
+    model.RemoveFunction(3)
+    model.RemoveFunction(2)
+    gmm.Update()
+    check(tf.GetNumberOfFunctions() == 3, "Update() after RemoveFunction twice on the model refits (2 + 1 inserted)")
     print("components:", tf.GetNumberOfFunctions(), "skipped voxels:", gmm.GetNumberOfSkippedVoxels())
     return 1 if failures else 0
 
