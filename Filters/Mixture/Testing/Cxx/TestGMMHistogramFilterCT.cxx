@@ -19,6 +19,8 @@
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
+#include "etfTestUtilities.h"
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -26,17 +28,6 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures;
-  }
-}
-
 struct Expectation
 {
   const char* File;
@@ -88,18 +79,17 @@ void CheckVolume(const std::string& dataDir, const Expectation& e)
               << ")\n";
     weights += t->GetValueByName(r, "Weight").ToDouble();
   }
-  Check(std::abs(weights - 1.0) < 1e-9, label + ": weights sum to 1");
-  Check(k >= 3 && k <= 6, label + ": 3 to 6 components chosen");
-  Check(filter->GetTransferFunction()->GetNumberOfFunctions() == k, label + ": one ETF per component");
+  ETF_CHECK(std::abs(weights - 1.0) < 1e-9);
+  ETF_CHECK(k >= 3 && k <= 6);
+  ETF_CHECK(filter->GetTransferFunction()->GetNumberOfFunctions() == k);
 
   const vtkIdType background = HeaviestIn(t, e.Background);
   const vtkIdType material = HeaviestIn(t, e.Material);
-  Check(background >= 0 && t->GetValueByName(background, "Weight").ToDouble() >= e.MinimumBackgroundWeight,
-    label + ": a heavy background component");
-  Check(material >= 0, label + ": a component in the material range");
+  ETF_CHECK(background >= 0 && t->GetValueByName(background, "Weight").ToDouble() >= e.MinimumBackgroundWeight);
+  ETF_CHECK(material >= 0);
   if (e.SecondMaterial[1] > e.SecondMaterial[0])
   {
-    Check(HeaviestIn(t, e.SecondMaterial) >= 0, label + ": a component in the second material's range");
+    ETF_CHECK(HeaviestIn(t, e.SecondMaterial) >= 0);
   }
   if (background < 0 || material < 0)
   {
@@ -116,7 +106,7 @@ void CheckVolume(const std::string& dataDir, const Expectation& e)
     const double g = t->GetValueByName(r, "Mean1").ToDouble();
     boundary = boundary || (g >= 2.0 * gBackground && g >= 2.0 * gMaterial && v > vBackground && v < vMaterial);
   }
-  Check(boundary, label + ": a boundary component (high gradient, value between background and material)");
+  ETF_CHECK(boundary);
 }
 } // namespace
 
@@ -130,13 +120,16 @@ int main(int argc, char* argv[])
       dataDir = argv[i + 1];
     }
   }
-  CheckVolume(dataDir, { "engine_ct.nhdr", { 0.0, 10.0 }, 0.25, { 120.0, 160.0 }, { 0.0, 0.0 } });
-  CheckVolume(dataDir, { "tooth_ct.nhdr", { 64.0, 96.0 }, 0.4, { 150.0, 180.0 }, { 220.0, 250.0 } });
-  if (Failures > 0)
+  const Expectation volumes[2] = { { "engine_ct.nhdr", { 0.0, 10.0 }, 0.25, { 120.0, 160.0 }, { 0.0, 0.0 } },
+    { "tooth_ct.nhdr", { 64.0, 96.0 }, 0.4, { 150.0, 180.0 }, { 220.0, 250.0 } } };
+  for (const Expectation& e : volumes)
   {
-    std::cerr << Failures << " check(s) failed\n";
-    return 1;
+    const int failures = etf_test::FailureCount();
+    CheckVolume(dataDir, e);
+    if (etf_test::FailureCount() != failures)
+    {
+      std::cerr << "  (in " << e.File << ")\n";
+    }
   }
-  std::cout << "TestGMMHistogramFilterCT passed\n";
-  return 0;
+  return ETF_TEST_RESULT();
 }
