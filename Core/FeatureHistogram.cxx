@@ -108,20 +108,17 @@ void HistogramTable::Allocate(std::size_t bins, std::size_t touched)
 {
   this->Counts.assign(bins, 0);
   this->Sums.assign(2 * bins, 0.0);
-  this->Touched.clear();
-  this->Touched.reserve(std::min(bins, touched));
+  this->Touched.assign(std::min(bins, touched), 0);
+  this->TouchedCount = 0;
   this->Skipped = 0;
   this->OutOfRange = 0;
 }
 
 void HistogramTable::MergeAndClear(HistogramTable& slab)
 {
-  for (const std::int64_t b : slab.Touched)
+  for (std::size_t t = 0; t < slab.TouchedCount; ++t)
   {
-    if (this->Counts[b] == 0)
-    {
-      this->Touched.push_back(b);
-    }
+    const std::int64_t b = slab.Touched[t];
     this->Counts[b] += slab.Counts[b];
     this->Sums[2 * b] += slab.Sums[2 * b];
     this->Sums[2 * b + 1] += slab.Sums[2 * b + 1];
@@ -129,18 +126,19 @@ void HistogramTable::MergeAndClear(HistogramTable& slab)
     slab.Sums[2 * b] = 0.0;
     slab.Sums[2 * b + 1] = 0.0;
   }
-  slab.Touched.clear();
+  slab.TouchedCount = 0;
   this->Skipped += slab.Skipped;
   this->OutOfRange += slab.OutOfRange;
   slab.Skipped = 0;
   slab.OutOfRange = 0;
 }
 
-SlabPartition MakeSlabPartition(int nz)
+SlabPartition MakeSlabPartition(int nz, std::int64_t voxelsPerSlice)
 {
   SlabPartition partition;
   partition.Slices = std::max(nz, 0);
-  partition.Slabs = std::max(1, std::min(partition.Slices, 64));
+  const std::int64_t groups = partition.Slices * std::max<std::int64_t>(voxelsPerSlice, 1) / 16384;
+  partition.Slabs = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(groups, std::min(partition.Slices, 32))));
   return partition;
 }
 

@@ -58,7 +58,8 @@ const char* DescribeHistogramProblem(HistogramProblem problem);
 /// Checks a pair of bin counts against the limits.
 HistogramProblem CheckHistogramBins(int n0, int n1);
 
-/// One axis: Bins bins of width Width on [Minimum, Maximum].
+/// One axis: Bins bins of width Width on [Minimum, Maximum]. Set the fields
+/// with MakeHistogramAxis only: Index relies on what it checked.
 struct HistogramAxis
 {
   double Minimum = 0.0;
@@ -66,7 +67,22 @@ struct HistogramAxis
   int Bins = 1;
   double Width = 1.0;
   double BinsPerUnit = 1.0;
-  int Index(double x) const { return BinIndex(x, this->Minimum, this->Maximum, this->BinsPerUnit, this->Bins); }
+
+  /// BinIndex(x, Minimum, Maximum, BinsPerUnit, Bins), with the same result,
+  /// without its guards: MakeHistogramAxis checked finite bounds and width
+  /// and a normal positive BinsPerUnit, so for x in range (x - Minimum) *
+  /// BinsPerUnit lies in [0, Bins (1 + 2^-52)] and its conversion to int is
+  /// defined. (The guards cost 10 instructions per call in the hot loop, a
+  /// quarter of the binning.)
+  int Index(double x) const
+  {
+    if (!(x >= this->Minimum && x <= this->Maximum))
+    {
+      return -1;
+    }
+    const int b = static_cast<int>((x - this->Minimum) * this->BinsPerUnit);
+    return b < this->Bins ? b : this->Bins - 1;
+  }
 };
 
 /// Sets up an axis, or says why it cannot be (axis untouched then).
@@ -88,18 +104,21 @@ struct FeatureRange
 };
 
 /// A dense partial histogram: per bin the voxel count and the sums of both
-/// features (bin centroid = sums / count), plus the bins it touched, so that
-/// merging and clearing cost what it holds, not the number of bins.
+/// features (bin centroid = sums / count), plus the bins it touched
+/// (Touched[0 .. TouchedCount)), so that merging and clearing cost what it
+/// holds, not the number of bins.
 struct HistogramTable
 {
   std::vector<std::int64_t> Counts;
   std::vector<double> Sums; // 2 per bin: feature 0, feature 1
   std::vector<std::int64_t> Touched;
+  std::size_t TouchedCount = 0;
   std::int64_t Skipped = 0;
   std::int64_t OutOfRange = 0;
 
-  /// Zeroed storage for bins bins, room for touched bins touched without a
-  /// reallocation (binning then never allocates; this may throw std::bad_alloc).
+  /// Zeroed storage for bins bins and room for min(bins, touched) touched
+  /// bins (0 for a table that is only merged into). Binning then writes into
+  /// preallocated memory only; this may throw std::bad_alloc.
   void Allocate(std::size_t bins, std::size_t touched);
   /// Adds slab into this bin by bin, then zeroes slab for its next use.
   void MergeAndClear(HistogramTable& slab);
@@ -113,15 +132,18 @@ struct SlabPartition
   int Begin(int slab) const { return static_cast<int>(static_cast<std::int64_t>(slab) * this->Slices / this->Slabs); }
   int End(int slab) const { return this->Begin(slab + 1); }
 };
-/// min(nz, 64) slabs of nearly equal thickness.
-SlabPartition MakeSlabPartition(int nz);
+/// Slabs of nearly equal thickness: as many as the volume has groups of
+/// 16384 voxels, at least 1 and at most min(nz, 32). A function of the volume
+/// only. Each slab costs a merge of the bins it touched, so small volumes get
+/// few; 32 keep 16 threads busy with two slabs each.
+SlabPartition MakeSlabPartition(int nz, std::int64_t voxelsPerSlice);
 /// Slab tables binned at once: min(threads, slabs) within the memory budget, >= 1.
 int ConcurrentSlabTables(int threads, int slabs, std::size_t bins);
 
 /// A Source has int Dims[3] and VisitRow(j, k, visit) calling
 /// visit(f0, f1, valid) for each voxel i of row (j, k) in order.
 template <typename Source>
-void AccumulateRange(const Source& src, int kBegin, int kEnd, FeatureRange& range)
+ETF_FORCE_INLINE void AccumulateRange(const Source& src, int kBegin, int kEnd, FeatureRange& range)
 {
   double lo0 = range.Minimum[0], hi0 = range.Maximum[0], lo1 = range.Minimum[1], hi1 = range.Maximum[1];
   std::int64_t valid = 0, skipped = 0;
@@ -154,10 +176,13 @@ void AccumulateRange(const Source& src, int kBegin, int kEnd, FeatureRange& rang
 /// Bins the slices [kBegin, kEnd) into table, sequentially in scan order.
 /// table must have room for min(bins, voxels of the slices) touched bins.
 template <typename Source>
-void AccumulateHistogram(const Source& src, int kBegin, int kEnd, const HistogramAxis axes[2], HistogramTable& table)
+ETF_FORCE_INLINE void AccumulateHistogram(const Source& src, int kBegin, int kEnd, const HistogramAxis axes[2], HistogramTable& table)
 {
   std::int64_t* counts = table.Counts.data();
   double* sums = table.Sums.data();
+  // A raw cursor, not push_back: the capacity check cost 15% of the binning.
+  std::int64_t* touched = table.Touched.data();
+  std::size_t touchedCount = table.TouchedCount;
   std::int64_t skipped = 0, outOfRange = 0;
   const HistogramAxis a0 = axes[0], a1 = axes[1];
   for (int k = kBegin; k < kEnd; ++k)
@@ -180,13 +205,14 @@ void AccumulateHistogram(const Source& src, int kBegin, int kEnd, const Histogra
         const std::int64_t b = b0 + static_cast<std::int64_t>(a0.Bins) * b1;
         if (counts[b]++ == 0)
         {
-          table.Touched.push_back(b);
+          touched[touchedCount++] = b;
         }
         sums[2 * b] += f0;
         sums[2 * b + 1] += f1;
       });
     }
   }
+  table.TouchedCount = touchedCount;
   table.Skipped += skipped;
   table.OutOfRange += outOfRange;
 }
@@ -276,7 +302,7 @@ struct ValueGradientSource
   }
 
   template <typename Visit>
-  void VisitRow(int j, int k, Visit&& visit) const
+  ETF_FORCE_INLINE void VisitRow(int j, int k, Visit&& visit) const
   {
     ForEachVoxelInRow(this->Base, this->Strides, this->Dims, this->Factors, j, k, visit);
   }

@@ -22,6 +22,17 @@
 #include <cstdint>
 #include <type_traits>
 
+// The per-voxel visitors below are called once per voxel from the histogram's
+// hot loops; they must be inlined into them, so that the loop state (counts,
+// running minima, counters) stays in registers instead of being reloaded and
+// stored through the visitor's captures at every voxel (measured: +46% more
+// instructions when GCC kept ForEachVoxelInRow out of line).
+#if defined(__GNUC__) || defined(__clang__)
+#define ETF_FORCE_INLINE inline __attribute__((always_inline))
+#else
+#define ETF_FORCE_INLINE inline
+#endif
+
 namespace etf
 {
 
@@ -100,7 +111,7 @@ bool ValueAndGradientMagnitude(const T* base, const std::int64_t strides[3], con
 /// Same numbers as ValueAndGradientMagnitude, with the clamping tests hoisted
 /// out of the interior of the row.
 template <typename T, typename Visit>
-void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
+ETF_FORCE_INLINE void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
   const double factors[3], int j, int k, Visit&& visit)
 {
   const int nx = dims[0];

@@ -77,6 +77,26 @@ void TestAxisProblems()
   ETF_CHECK(etf::MakeHistogramAxis(0.0, 1.0, 0, axis) == P::NonPositiveBins);
   ETF_CHECK(axis.Width == 0.25); // a rejected axis is left untouched
 
+  // The axis' unguarded Index gives BinIndex's answer on every valid axis.
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double ranges[][2] = { { 0.0, 1.0 }, { -1e300, 1e300 }, { 1.0, 1.0 + 1e-12 }, { -3.0, 255.0 } };
+  for (const auto& r : ranges)
+  {
+    for (int bins : { 1, 7, 256, 65536 })
+    {
+      etf::HistogramAxis a;
+      ETF_CHECK(etf::MakeHistogramAxis(r[0], r[1], bins, a) == P::None);
+      const double w = r[1] - r[0];
+      for (int i = 0; i < 2000; ++i)
+      {
+        const double x = i < 4 ? (i % 2 ? r[1] : r[0]) : r[0] + w * (0.5 + 0.6 * u(random));
+        ETF_CHECK(a.Index(x) == etf::BinIndex(x, a.Minimum, a.Maximum, a.BinsPerUnit, a.Bins));
+      }
+      ETF_CHECK(a.Index(nan) == -1 && a.Index(std::nextafter(r[1], inf)) == -1 && a.Index(r[1]) == bins - 1);
+    }
+  }
+
   ETF_CHECK(etf::CheckHistogramBins(256, 256) == P::None);
   ETF_CHECK(etf::CheckHistogramBins(65536, 64) == P::None);
   ETF_CHECK(etf::CheckHistogramBins(2048, 2048) == P::None);
@@ -131,12 +151,17 @@ void Threaded(int first, int last, const std::function<void(int, int)>& body)
   }
 }
 
+etf::SlabPartition Slabs(const NoiseSource& src)
+{
+  return etf::MakeSlabPartition(src.Dims[2], static_cast<std::int64_t>(src.Dims[0]) * src.Dims[1]);
+}
+
 etf::HistogramTable Bin(const NoiseSource& src, const etf::HistogramAxis axes[2], int tables,
   void (*parallelFor)(int, int, const std::function<void(int, int)>&))
 {
   etf::HistogramTable result;
   std::vector<double> progress;
-  etf::ComputeHistogram(src, etf::MakeSlabPartition(src.Dims[2]), axes, tables, result, parallelFor,
+  etf::ComputeHistogram(src, Slabs(src), axes, tables, result, parallelFor,
     [&](double done) { progress.push_back(done); });
   ETF_CHECK(!progress.empty() && progress.back() == 1.0 && std::is_sorted(progress.begin(), progress.end()));
   return result;
@@ -144,21 +169,26 @@ etf::HistogramTable Bin(const NoiseSource& src, const etf::HistogramAxis axes[2]
 
 void TestSlabsAndDeterminism()
 {
-  for (int nz : { 1, 7, 64, 65, 200 })
+  ETF_CHECK(etf::MakeSlabPartition(128, 256 * 256).Slabs == 32); // the Engine
+  ETF_CHECK(etf::MakeSlabPartition(64, 64 * 64).Slabs == 16);
+  ETF_CHECK(etf::MakeSlabPartition(3, 10).Slabs == 1);
+  ETF_CHECK(etf::MakeSlabPartition(0, 10).Slabs == 1 && etf::MakeSlabPartition(0, 10).End(0) == 0);
+  for (int nz : { 1, 7, 31, 32, 33, 200 })
   {
-    const etf::SlabPartition p = etf::MakeSlabPartition(nz);
-    ETF_CHECK(p.Slabs == std::min(nz, 64) && p.Begin(0) == 0 && p.End(p.Slabs - 1) == nz);
+    const etf::SlabPartition p = etf::MakeSlabPartition(nz, 1 << 20);
+    ETF_CHECK(p.Slabs == std::min(nz, 32) && p.Begin(0) == 0 && p.End(p.Slabs - 1) == nz);
     for (int s = 0; s + 1 < p.Slabs; ++s)
     {
       ETF_CHECK(p.End(s) == p.Begin(s + 1) && p.End(s) > p.Begin(s));
     }
   }
+  ETF_CHECK(Slabs(NoiseSource{ { 41, 37, 90 }, {}, {} }).Slabs == 8);
   ETF_CHECK(etf::ConcurrentSlabTables(8, 64, 65536) == 8);
   ETF_CHECK(etf::ConcurrentSlabTables(8, 3, 65536) == 3);
   ETF_CHECK(etf::ConcurrentSlabTables(16, 64, 1 << 22) == 2); // 96 MiB tables in a 256 MiB budget
   ETF_CHECK(etf::ConcurrentSlabTables(0, 64, 1 << 22) == 1);
 
-  NoiseSource src{ { 23, 19, 90 }, {}, {} };
+  NoiseSource src{ { 41, 37, 90 }, {}, {} }; // 8 slabs
   const std::size_t voxels = static_cast<std::size_t>(src.Dims[0]) * src.Dims[1] * src.Dims[2];
   std::mt19937_64 random(5);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -178,7 +208,7 @@ void TestSlabsAndDeterminism()
   }
   ETF_CHECK(total == static_cast<std::int64_t>(voxels));
   ETF_CHECK(reference.Skipped == static_cast<std::int64_t>((voxels + 96) / 97));
-  for (int tables : { 2, 3, 8, 64 })
+  for (int tables : { 2, 3, 8, 32 })
   {
     for (auto parallelFor : { InOrder, Reversed, Threaded })
     {
@@ -201,11 +231,12 @@ void TestMergeAndClear()
   for (int round = 0; round < 2; ++round)
   {
     etf::AccumulateHistogram(src, 0, 1, axes, slab);
-    ETF_CHECK(slab.Touched.size() == 2 && slab.Counts[0] == 1 && slab.Counts[1] == 2);
+    ETF_CHECK(slab.TouchedCount == 2 && slab.Touched[0] == 0 && slab.Touched[1] == 1);
+    ETF_CHECK(slab.Counts[0] == 1 && slab.Counts[1] == 2);
     total.MergeAndClear(slab);
-    ETF_CHECK(slab.Touched.empty() && slab.Counts[0] == 0 && slab.Counts[1] == 0 && slab.Sums[2] == 0.0);
+    ETF_CHECK(slab.TouchedCount == 0 && slab.Counts[0] == 0 && slab.Counts[1] == 0 && slab.Sums[2] == 0.0);
   }
-  ETF_CHECK(total.Counts[0] == 2 && total.Counts[1] == 4 && total.Touched.size() == 2);
+  ETF_CHECK(total.Counts[0] == 2 && total.Counts[1] == 4 && total.TouchedCount == 0);
   ETF_CHECK(total.Sums[2] == (0.9 + 0.8) + (0.9 + 0.8) && total.Sums[3] == (0.2 + 0.3) + (0.2 + 0.3));
 }
 
@@ -217,7 +248,7 @@ void TestRange()
   etf::AccumulateRange(src, 0, 1, a);
   etf::AccumulateRange(src, 1, 2, b);
   a.Merge(b);
-  const etf::FeatureRange c = etf::ComputeFeatureRange(src, etf::MakeSlabPartition(2), Threaded);
+  const etf::FeatureRange c = etf::ComputeFeatureRange(src, etf::SlabPartition{ 2, 2 }, Threaded);
   ETF_CHECK(c.Valid == 3 && c.Minimum[0] == -3.0 && c.Maximum[1] == 2.0);
   ETF_CHECK(a.Valid == 3 && a.Skipped == 1);
   ETF_CHECK(a.Minimum[0] == -3.0 && a.Maximum[0] == 4.0 && a.Minimum[1] == 0.25 && a.Maximum[1] == 2.0);

@@ -126,7 +126,8 @@ struct vtkETFFeatureHistogram::Internals
   template <typename Source>
   static bool Run(vtkETFFeatureHistogram* self, const Source& src, Result& r)
   {
-    const etf::SlabPartition slabs = etf::MakeSlabPartition(src.Dims[2]);
+    const etf::SlabPartition slabs =
+      etf::MakeSlabPartition(src.Dims[2], static_cast<std::int64_t>(src.Dims[0]) * src.Dims[1]);
     const bool automatic = self->AutomaticRange[0] || self->AutomaticRange[1];
     etf::FeatureRange range;
     if (automatic)
