@@ -1,5 +1,5 @@
 // Plain C++ (no VTK): THE definition of the (value, gradient magnitude)
-// feature space shared by the histogram (vtkGMMHistogramFilter) and the
+// feature space shared by the histogram (vtkETFFeatureHistogram) and the
 // renderer's shader. See Documentation/feature-space.md; any code that
 // computes these features must give the same numbers.
 //

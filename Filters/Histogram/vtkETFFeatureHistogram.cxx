@@ -235,6 +235,19 @@ struct vtkETFFeatureHistogram::Internals
     return Run(self, src, r);
   }
 
+  // The feature source of the mode, then the two steps.
+  static bool Compute(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector, Result& r)
+  {
+    if (self->FeatureSpace->GetMode() == vtkETFFeatureSpace::TWO_FIELDS)
+    {
+      ResolveFeatureSpace(self, nullptr, r.Space);
+      return TwoFields(self, input, r);
+    }
+    vtkDataArray* values = ValueArray(self, input, inputVector);
+    ResolveFeatureSpace(self, values, r.Space);
+    return values && ValueGradient(self, input, values, r);
+  }
+
   // Port 0 (the image) and port 1 (one row per non-empty bin, in bin order).
   static void FillOutputs(vtkETFFeatureHistogram* self, const Result& r, vtkImageData* image, vtkTable* samples)
   {
@@ -515,19 +528,7 @@ int vtkETFFeatureHistogram::RequestData(
   Internals::Result result;
   try
   {
-    bool ok = false;
-    if (this->FeatureSpace->GetMode() == vtkETFFeatureSpace::VALUE_GRADIENT_MAGNITUDE)
-    {
-      vtkDataArray* values = Internals::ValueArray(this, input, inputVector);
-      Internals::ResolveFeatureSpace(this, values, result.Space);
-      ok = values && Internals::ValueGradient(this, input, values, result);
-    }
-    else
-    {
-      Internals::ResolveFeatureSpace(this, nullptr, result.Space);
-      ok = Internals::TwoFields(this, input, result);
-    }
-    if (!ok)
+    if (!Internals::Compute(this, input, inputVector, result))
     {
       return 0;
     }

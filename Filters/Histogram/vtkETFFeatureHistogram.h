@@ -144,14 +144,16 @@ protected:
    * Called with this piece's feature range (automatic axes only are used)
    * and its number of valid voxels before the bins are laid out; a
    * distributed subclass reduces them (min, max, sum) over all pieces, empty
-   * ones included. Returns false to fail the execution. Serial: true.
+   * ones included. Returns false to fail the execution (after reporting why
+   * with vtkErrorMacro). Serial: true.
    */
   virtual bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid);
   /**
    * Called with this piece's counts and per-bin feature sums (2 per bin) and
    * its skipped and out-of-range counts after binning; a distributed
    * subclass sums them over all pieces (the sums in a fixed piece order, to
-   * stay reproducible). Returns false to fail the execution. Serial: true.
+   * stay reproducible). Returns false to fail the execution (after reporting
+   * why with vtkErrorMacro). Serial: true.
    */
   virtual bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
     std::int64_t& outOfRange);

@@ -36,13 +36,14 @@ endif ()
 set(ENV{PYTHONPATH} "${PREFIX}/${PYTHON_DESTINATION}")
 execute_process(COMMAND "${PYTHON}" -c [[
 import vtketf, sys
-from vtketf import vtkGMMHistogramFilter, vtkEllipsoidalGaussianTransferFunction
+from vtketf import vtkGMMHistogramFilter, vtkEllipsoidalGaussianTransferFunction, vtkETFFeatureHistogram
 from vtketf import vtkEllipsoidalGaussianVolumeMapper
 prefix = sys.argv[1]
 assert vtketf.__file__.startswith(prefix), vtketf.__file__
 f = vtkEllipsoidalGaussianTransferFunction()
 assert f.AddFunctionFromRadii((1.0, 2.0), 3.0, 1.0, 30.0, 0.5, (1.0, 0.0, 0.0)) == 0
 assert f.GetNumberOfFunctions() == 1
+assert vtkETFFeatureHistogram().GetUsedRange(0) == (0.0, 1.0)
 print("imported from", vtketf.__file__)
 ]] "${PREFIX}" RESULT_VARIABLE result)
 if (NOT result EQUAL 0)
