@@ -69,6 +69,7 @@ add_subdirectory(Core)
 set(vtketf_module_dirs
   Common/TransferFunction
   IO/JSON
+  Filters/Histogram
   Filters/Mixture
   Rendering/Volume
   Rendering/Reference)

@@ -1,5 +1,5 @@
 // Plain C++ (no VTK): THE definition of the (value, gradient magnitude)
-// feature space shared by the histogram (vtkGMMHistogramFilter) and the
+// feature space shared by the histogram (vtkETFFeatureHistogram) and the
 // renderer's shader. See Documentation/feature-space.md; any code that
 // computes these features must give the same numbers.
 //
@@ -21,6 +21,17 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+
+// The per-voxel visitors below are called once per voxel from the histogram's
+// hot loops; they must be inlined into them, so that the loop state (counts,
+// running minima, counters) stays in registers instead of being reloaded and
+// stored through the visitor's captures at every voxel (measured: +46% more
+// instructions when GCC kept ForEachVoxelInRow out of line).
+#if defined(__GNUC__) || defined(__clang__)
+#define ETF_FORCE_INLINE inline __attribute__((always_inline))
+#else
+#define ETF_FORCE_INLINE inline
+#endif
 
 namespace etf
 {
@@ -100,7 +111,7 @@ bool ValueAndGradientMagnitude(const T* base, const std::int64_t strides[3], con
 /// Same numbers as ValueAndGradientMagnitude, with the clamping tests hoisted
 /// out of the interior of the row.
 template <typename T, typename Visit>
-void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
+ETF_FORCE_INLINE void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
   const double factors[3], int j, int k, Visit&& visit)
 {
   const int nx = dims[0];
@@ -144,15 +155,27 @@ void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int d
 
 /// Histogram bin of x on [minimum, maximum] with n equal bins: bin b holds
 /// minimum + b w <= x < minimum + (b+1) w, w = (maximum - minimum) / n; x ==
-/// maximum goes to the last bin. -1 when x is outside the range.
+/// maximum goes to the last bin. -1 when x is outside the range (NaN
+/// included) or n < 1.
+///
+/// Defined for every input: the product is converted to int only once it is
+/// known to lie in [0, n), so a range whose width overflowed (binsPerUnit 0,
+/// and inf * 0 = NaN) or an infinite binsPerUnit never reaches a float-to-int
+/// conversion out of range (undefined behaviour; on x86 it gave INT_MIN). The
+/// histogram checks its axes with MakeHistogramAxis (FeatureHistogram.h) so
+/// such ranges are reported as errors before any voxel is binned.
 inline int BinIndex(double x, double minimum, double maximum, double binsPerUnit, int n)
 {
-  if (!(x >= minimum && x <= maximum))
+  if (!(x >= minimum && x <= maximum) || n < 1)
   {
     return -1;
   }
-  const int b = static_cast<int>((x - minimum) * binsPerUnit);
-  return b < n ? b : n - 1;
+  const double t = (x - minimum) * binsPerUnit;
+  if (!(t >= 0.0))
+  {
+    return -1; // NaN: inf * 0 from a degenerate axis
+  }
+  return t < static_cast<double>(n) ? static_cast<int>(t) : n - 1;
 }
 
 } // namespace etf

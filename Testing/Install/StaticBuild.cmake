@@ -8,8 +8,9 @@ execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${BINARY_DIR}"
 if (NOT result EQUAL 0)
   message(FATAL_ERROR "static configure failed:\n${output}${errors}")
 endif ()
-set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestGreedyMixtureFitter
-  TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction)
+set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestFeatureHistogram TestGreedyMixtureFitter
+  TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction
+  ETFFiltersHistogram ETFFiltersMixture)
 execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target ${targets}
   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 if (NOT result EQUAL 0)

@@ -5,10 +5,11 @@
 
 The package gathers the wrapped modules, in pipeline order:
 vtketfCommonTransferFunction (the ETF set and its undo history), vtketfIOJSON
-(JSON reader and writer), vtketfFiltersMixture (histogram and greedy EM),
-vtketfRenderingVolume (the GPU mapper), vtketfRenderingReference (the CPU
-reference) and, where built, vtketfRenderingHeadless (EGL window);
-etf_arrays(etfs) gives a set's ETFs as numpy arrays.
+(JSON reader and writer), vtketfFiltersHistogram (the feature histogram),
+vtketfFiltersMixture (greedy EM on it), vtketfRenderingVolume (the GPU mapper),
+vtketfRenderingReference (the CPU reference) and, where built,
+vtketfRenderingHeadless (EGL window); etf_arrays(etfs) gives a set's ETFs as
+numpy arrays.
 """
 # The VTK classes these modules derive from must be registered first.
 import vtkmodules.vtkCommonDataModel  # noqa: F401
@@ -19,6 +20,7 @@ import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
 from .vtketfCommonTransferFunction import *  # noqa: F401,F403
 from .vtketfIOJSON import *  # noqa: F401,F403
+from .vtketfFiltersHistogram import *  # noqa: F401,F403
 from .vtketfFiltersMixture import *  # noqa: F401,F403
 from .vtketfRenderingVolume import *  # noqa: F401,F403
 from .vtketfRenderingReference import *  # noqa: F401,F403
