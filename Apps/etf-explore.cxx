@@ -5,6 +5,7 @@
 // <prefix>-render.png (the volume rendered with the ETFs, beside the
 // histogram). With a display it then opens an interactive window; without
 // one it renders through EGL, with no X server.
+#include "etfContactSheet.h"
 #include "etfHistogramPlot.h"
 
 #ifdef VTKETF_HAVE_HEADLESS
@@ -12,6 +13,7 @@
 #endif
 
 #include "vtkCamera.h"
+#include "vtkETFComponentPreviews.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 #include "vtkImageAppend.h"
 #include "vtkInteractorStyleTrackballCamera.h"
@@ -40,6 +42,7 @@
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -98,50 +101,17 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     options.SampleDistance > 0.0;
 }
 
-// ETFs of the background (air in CT, or the medium around a specimen): those
-// whose mean value lies within a tenth of the value range of the histogram's
-// mode, the most frequent (value, gradient magnitude), whatever their gradient
-// (the noise around air has gradients too). Drawn at their mixture weight they
-// fill the volume's box with fog, so the main job hides them (an undoable
-// edit) unless asked not to.
-void HideBackground(vtkEllipsoidalGaussianTransferFunction* functions, vtkImageData* histogram)
-{
-  vtkDataArray* counts = histogram->GetPointData()->GetScalars();
-  vtkIdType modeBin = 0;
-  for (vtkIdType b = 1; b < counts->GetNumberOfTuples(); ++b)
-  {
-    modeBin = counts->GetComponent(b, 0) > counts->GetComponent(modeBin, 0) ? b : modeBin;
-  }
-  double mode[3], bounds[6];
-  histogram->GetPoint(modeBin, mode);
-  histogram->GetBounds(bounds);
-  const double tolerance = 0.1 * (bounds[1] - bounds[0]);
-  for (int e = 0; e < functions->GetNumberOfFunctions(); ++e)
-  {
-    double center[2];
-    functions->GetCenter(e, center);
-    if (std::abs(center[0] - mode[0]) < tolerance)
-    {
-      functions->SetVisibility(e, false);
-      std::cout << "hiding ETF " << e << " (background near the histogram's mode at value "
-                << mode[0] << ")\n";
-    }
-  }
-}
-
 bool HaveDisplay()
 {
   const char* display = std::getenv("DISPLAY");
   return display && *display;
 }
 
-// Renders the volume with the ETFs; returns the image (RGB), or null.
-vtkSmartPointer<vtkImageData> RenderVolume(vtkAlgorithmOutput* volumePort,
-  vtkEllipsoidalGaussianTransferFunction* functions, const Options& options, int size)
+// A window on screen when there is a display, else one without X (EGL).
+vtkSmartPointer<vtkRenderWindow> MakeWindow(int size)
 {
   vtkSmartPointer<vtkRenderWindow> window;
-  const bool onScreen = HaveDisplay();
-  if (onScreen)
+  if (HaveDisplay())
   {
     window = vtkSmartPointer<vtkRenderWindow>::New();
   }
@@ -158,29 +128,11 @@ vtkSmartPointer<vtkImageData> RenderVolume(vtkAlgorithmOutput* volumePort,
   window->SetSize(size, size);
   window->SetMultiSamples(0);
   window->SetWindowName("etf-explore");
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.0, 0.0, 0.0);
-  window->AddRenderer(renderer);
+  return window;
+}
 
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
-  mapper->SetInputConnection(volumePort);
-  mapper->SetTransferFunction(functions);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(options.SampleDistance);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetInterpolationTypeToLinear();
-  property->SetScalarOpacityUnitDistance(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  renderer->AddVolume(volume);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30.0);
-  renderer->GetActiveCamera()->Elevation(20.0);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.3);
-  window->Render();
-
+vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
+{
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
@@ -191,23 +143,117 @@ vtkSmartPointer<vtkImageData> RenderVolume(vtkAlgorithmOutput* volumePort,
   grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
+  return image;
+}
 
-  if (onScreen && options.Window)
+// The volume with its ETFs, in a window, ready to render.
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+
+  Scene(vtkImageData* image, vtkEllipsoidalGaussianTransferFunction* functions,
+    const Options& options, int size)
+    : Window(MakeWindow(size))
+  {
+    this->Renderer->SetBackground(0.0, 0.0, 0.0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Mapper->SetInputData(image);
+    this->Mapper->SetTransferFunction(functions);
+    this->Mapper->SetAutoAdjustSampleDistances(0);
+    this->Mapper->SetSampleDistance(options.SampleDistance);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Property->SetScalarOpacityUnitDistance(1.0);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->ResetCamera();
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->Azimuth(30.0);
+    camera->Elevation(20.0);
+    this->Renderer->ResetCamera();
+    camera->Zoom(1.3);
+  }
+
+  vtkSmartPointer<vtkImageData> Render()
+  {
+    this->Window->Render();
+    return Grab(this->Window);
+  }
+
+  void Interact()
   {
     std::cout << "interactive window open: rotate with the mouse, press q to quit\n";
     vtkNew<vtkRenderWindowInteractor> interactor;
     vtkNew<vtkInteractorStyleTrackballCamera> style;
     interactor->SetInteractorStyle(style);
-    interactor->SetRenderWindow(window);
+    interactor->SetRenderWindow(this->Window);
     interactor->Initialize();
     interactor->Start();
   }
-  return image;
+};
+
+std::string Format(const char* format, double a, double b)
+{
+  char text[96];
+  std::snprintf(text, sizeof(text), format, a, b);
+  return text;
 }
 
-void PrintComponents(vtkTable* table)
+// One labelled thumbnail per ETF: each rendered alone with the scene's camera.
+std::vector<ContactSheetEntry> PreviewEntries(vtkImageData* image,
+  vtkEllipsoidalGaussianTransferFunction* functions, vtkTable* components, Scene& scene,
+  vtkETFComponentPreviews* previews, vtkRenderWindow* window)
 {
-  std::cout << "component      weight       mean0       mean1       cov00       cov01       cov11\n";
+  previews->SetInputData(image);
+  previews->SetTransferFunction(functions);
+  previews->SetCamera(scene.Renderer->GetActiveCamera());
+  previews->SetVolumeProperty(scene.Property);
+  previews->SetSampleDistance(scene.Mapper->GetSampleDistance());
+  previews->SetRenderWindow(window);
+  previews->SetSize(128, 128);
+  previews->Update();
+  std::vector<ContactSheetEntry> entries;
+  vtkAbstractArray* owned = components->GetColumnByName("VoxelFraction");
+  for (int j = 0; j < functions->GetNumberOfFunctions(); ++j)
+  {
+    ContactSheetEntry e;
+    e.Thumbnail = previews->GetPreview(j);
+    functions->GetColor(j, e.Color);
+    e.Hidden = !functions->GetVisibility(j);
+    double center[2], radii[2];
+    functions->GetCenter(j, center);
+    functions->GetRadii(j, radii);
+    e.Lines.push_back("#" + std::to_string(j) + (e.Hidden ? "  hidden" : ""));
+    e.Lines.push_back(Format("mean %.1f, %.1f", center[0], center[1]));
+    e.Lines.push_back(Format("radii %.1f x %.1f", radii[0], radii[1]));
+    e.Lines.push_back(Format("angle %.0f deg", functions->GetAngle(j), 0.0));
+    const double fraction = owned ? components->GetValueByName(j, "VoxelFraction").ToDouble() : 0.0;
+    e.Lines.push_back(Format("weight %.3f", functions->GetWeight(j), 0.0));
+    e.Lines.push_back(Format("owns %.2f%% of voxels", 100.0 * fraction, 0.0));
+    e.Lines.push_back(Format("peak opacity %.3f", functions->GetPeakOpacity(j), 0.0));
+    entries.push_back(e);
+  }
+  return entries;
+}
+
+bool WritePNG(vtkImageData* image, const std::string& name)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(name.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  std::cout << "wrote " << name << "\n";
+  return writer->GetErrorCode() == 0;
+}
+
+void PrintComponents(vtkTable* table, vtkEllipsoidalGaussianTransferFunction* functions)
+{
+  std::cout << "component      weight       mean0       mean1       cov00       cov01       cov11"
+               "   owns  opacity  shown\n";
   for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
   {
     std::cout << std::setw(9) << row;
@@ -216,7 +262,12 @@ void PrintComponents(vtkTable* table)
       std::cout << std::setw(12) << std::setprecision(5)
                 << table->GetValueByName(row, column).ToDouble();
     }
-    std::cout << "\n";
+    const int j = static_cast<int>(row);
+    std::cout << std::setw(6) << std::setprecision(2) << std::fixed
+              << 100.0 * table->GetValueByName(row, "VoxelFraction").ToDouble() << "%"
+              << std::setw(9) << std::setprecision(4) << functions->GetPeakOpacity(j)
+              << (functions->GetVisibility(j) ? "    yes" : "    no (background)") << "\n";
+    std::cout.unsetf(std::ios::fixed);
   }
 }
 } // namespace
@@ -256,14 +307,10 @@ int main(int argc, char* argv[])
   }
   std::cout << options.Input << ": " << components->GetNumberOfRows()
             << " components (value, gradient magnitude in world units)\n";
-  PrintComponents(components);
+  PrintComponents(components, functions);
+  std::cout << "test ray through the background: " << std::setprecision(3)
+            << 100.0 * fitter->GetBackgroundRayOpacity() << "% opacity from the shown ETFs\n";
 
-  auto plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
-  const std::string plotName = options.OutputPrefix + "-histogram.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(plotName.c_str());
-  writer->SetInputData(plot);
-  writer->Write();
   const std::string jsonName = options.OutputPrefix + "-etf.json";
   vtkNew<vtkETFJSONWriter> jsonWriter;
   jsonWriter->SetFileName(jsonName.c_str());
@@ -271,32 +318,53 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  std::cout << "wrote " << plotName << " and " << jsonName << "\n";
+  std::cout << "wrote " << jsonName << "\n";
+  if (options.KeepBackground)
+  {
+    for (int j = 0; j < functions->GetNumberOfFunctions(); ++j)
+    {
+      functions->SetVisibility(j, true);
+    }
+  }
+  if (!WritePNG(PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize),
+        options.OutputPrefix + "-histogram.png"))
+  {
+    return 1;
+  }
   if (!options.Render)
   {
     return 0;
   }
 
-  if (!options.KeepBackground)
-  {
-    HideBackground(functions, fitter->GetOutput(0));
-  }
-  auto rendering = RenderVolume(reader->GetOutputPort(), functions, options, options.PlotSize);
-  if (!rendering)
-  {
-    std::cerr << "etf-explore: rendering failed\n";
-    return 1;
-  }
-  // The histogram again, now without the hidden ETFs, beside the rendering.
-  plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
+  vtkImageData* image = reader->GetOutput();
+  Scene scene(image, functions, options, options.PlotSize);
+  auto rendering = scene.Render();
+  auto plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
   vtkNew<vtkImageAppend> sideBySide;
   sideBySide->SetAppendAxis(0);
   sideBySide->AddInputData(rendering);
   sideBySide->AddInputData(plot);
-  const std::string renderName = options.OutputPrefix + "-render.png";
-  writer->SetFileName(renderName.c_str());
-  writer->SetInputConnection(sideBySide->GetOutputPort());
-  writer->Write();
-  std::cout << "wrote " << renderName << "\n";
+  sideBySide->Update();
+  if (!WritePNG(sideBySide->GetOutput(), options.OutputPrefix + "-render.png"))
+  {
+    return 1;
+  }
+
+  // The paper's Fig. 1(a): every ETF alone, hidden ones too, on one sheet.
+  vtkNew<vtkETFComponentPreviews> previews;
+  auto previewWindow = MakeWindow(128);
+  const std::vector<ContactSheetEntry> entries =
+    PreviewEntries(image, functions, components, scene, previews, previewWindow);
+  auto numbered = PlotHistogramWithEllipses(
+    fitter->GetOutput(0), functions, options.PlotSize, /*numbered=*/true);
+  if (!WritePNG(ComposeContactSheet(numbered, rendering, entries),
+        options.OutputPrefix + "-components.png"))
+  {
+    return 1;
+  }
+  if (HaveDisplay() && options.Window)
+  {
+    scene.Interact();
+  }
   return 0;
 }

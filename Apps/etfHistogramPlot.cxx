@@ -1,5 +1,7 @@
 #include "etfHistogramPlot.h"
 
+#include "etfContactSheet.h"
+
 #include "vtkDataArray.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkImageData.h"
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -73,7 +76,7 @@ void DrawEllipse(const PlotFrame& frame, const double center[2], const double ra
 } // namespace
 
 vtkSmartPointer<vtkImageData> PlotHistogramWithEllipses(vtkImageData* histogram,
-  vtkEllipsoidalGaussianTransferFunction* functions, int size)
+  vtkEllipsoidalGaussianTransferFunction* functions, int size, bool numbered)
 {
   auto plot = vtkSmartPointer<vtkImageData>::New();
   plot->SetDimensions(size, size, 1);
@@ -97,7 +100,8 @@ vtkSmartPointer<vtkImageData> PlotHistogramWithEllipses(vtkImageData* histogram,
 
   for (int e = 0; functions && e < functions->GetNumberOfFunctions(); ++e)
   {
-    if (!functions->GetVisibility(e))
+    const bool visible = functions->GetVisibility(e);
+    if (!visible && !numbered)
     {
       continue;
     }
@@ -105,9 +109,18 @@ vtkSmartPointer<vtkImageData> PlotHistogramWithEllipses(vtkImageData* histogram,
     functions->GetCenter(e, center);
     functions->GetRadii(e, radii);
     functions->GetColor(e, color);
+    for (double& c : color)
+    {
+      c *= visible ? 1.0 : 0.45;
+    }
     const double angle = functions->GetAngle(e);
     DrawEllipse(frame, center, radii, angle, 1.0, color, rgb);
     DrawEllipse(frame, center, radii, angle, 2.0, color, rgb);
+    int i, j;
+    if (numbered && frame.ToPixel(center[0], center[1], i, j))
+    {
+      DrawText(plot, i - 3, j - 5, std::to_string(e), color, 13);
+    }
   }
   return plot;
 }

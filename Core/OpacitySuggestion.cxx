@@ -24,12 +24,19 @@ double FalloffAt(const GaussianComponent& component, const double x[2])
   return std::isfinite(squared) ? std::exp(-0.5 * squared) : 0.0;
 }
 
+double MaterialExtinction(double voxelSize, const OpacitySuggestionSettings& settings)
+{
+  return -std::log(1.0 - settings.MaterialOpacity) / (settings.MaterialThickness * voxelSize);
+}
+
 OpacitySuggestion SuggestOpacities(const GaussianMixture& mixture, const double mode[2],
-  double smallestExtent, double unitDistance, const OpacitySuggestionSettings& settings)
+  double smallestExtent, double voxelSize, double unitDistance,
+  const OpacitySuggestionSettings& settings)
 {
   OpacitySuggestion result;
   const bool valid = mixture.GetDimension() == 2 && std::isfinite(mode[0]) &&
     std::isfinite(mode[1]) && smallestExtent > 0.0 && std::isfinite(smallestExtent) &&
+    voxelSize > 0.0 && std::isfinite(voxelSize) &&
     unitDistance > 0.0 && std::isfinite(unitDistance) && settings.BackgroundOpacity > 0.0 &&
     settings.BackgroundOpacity < 1.0 && settings.MaterialThickness > 0.0 &&
     settings.MaterialOpacity > 0.0 && settings.MaterialOpacity < 1.0;
@@ -47,7 +54,7 @@ OpacitySuggestion SuggestOpacities(const GaussianMixture& mixture, const double 
   }
 
   const double L = smallestExtent;
-  const double tauMax = -std::log(1.0 - settings.MaterialOpacity) / (settings.MaterialThickness * L);
+  const double tauMax = MaterialExtinction(voxelSize, settings);
   const double budget = -std::log(1.0 - settings.BackgroundOpacity);
   // The ETFs that get the least extinction are those brightest at the mode,
   // so the background set is always a prefix of the components sorted by

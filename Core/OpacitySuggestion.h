@@ -9,8 +9,10 @@
 // ray's optical depth, g_j(m) = exp(-(m - mu_j)^T Sigma_j^-1 (m - mu_j) / 2).
 //
 // The rule (Documentation/suggestions.md):
-//  - every visible ETF would like tau_max: the extinction that makes a slab of
-//    thickness MaterialThickness * L at the ETF's centre MaterialOpacity opaque;
+//  - every visible ETF would like tau_max: the extinction that makes a slab
+//    MaterialThickness voxels thick (voxel size h, world units) at the ETF's
+//    centre MaterialOpacity opaque; it depends on the voxels, not on how much
+//    air surrounds the object;
 //  - the visible ETFs together may leave at most BackgroundOpacity on the test
 //    ray: each gets an equal share of -ln(1 - BackgroundOpacity), so
 //    tau_j = min(tau_max, share / (g_j(m) L));
@@ -35,8 +37,8 @@ struct OpacitySuggestionSettings
 {
   /// Opacity the visible ETFs together may leave on the test ray.
   double BackgroundOpacity = 0.05;
-  /// A slab this fraction of L thick, at an ETF's centre, gets MaterialOpacity.
-  double MaterialThickness = 0.02;
+  /// A slab this many voxels thick, at an ETF's centre, gets MaterialOpacity.
+  double MaterialThickness = 3.0;
   double MaterialOpacity = 0.5;
   /// Below this fraction of tau_max an ETF is judged background.
   double MinimumVisibleFraction = 0.05;
@@ -55,10 +57,16 @@ struct OpacitySuggestion
 };
 
 /// The suggestion for a 2D mixture; mode is the most common feature point,
-/// smallestExtent the box's smallest side (world units, > 0), unitDistance the
-/// opacity unit distance (> 0). Invalid input gives an empty suggestion.
+/// smallestExtent the box's smallest side and voxelSize the voxel spacing
+/// (world units, both > 0), unitDistance the opacity unit distance (> 0).
+/// Invalid input gives an empty suggestion.
 OpacitySuggestion SuggestOpacities(const GaussianMixture& mixture, const double mode[2],
-  double smallestExtent, double unitDistance, const OpacitySuggestionSettings& settings = {});
+  double smallestExtent, double voxelSize, double unitDistance,
+  const OpacitySuggestionSettings& settings = {});
+
+/// tau_max of the rule: the extinction per unit distance a visible ETF gets
+/// when the test ray leaves it room.
+double MaterialExtinction(double voxelSize, const OpacitySuggestionSettings& settings = {});
 
 /// Optical depth per unit distance of component j at x: its falloff times tau.
 double FalloffAt(const GaussianComponent& component, const double x[2]);

@@ -27,14 +27,15 @@ etf::GaussianComponent Component(double weight, double x, double y, double sx, d
 void TestClosedForm()
 {
   const double mode[2] = { 0.0, 0.0 };
-  const double L = 200.0;
+  const double L = 50.0;
   etf::OpacitySuggestionSettings settings;
-  const double tauMax = -std::log(1.0 - settings.MaterialOpacity) / (settings.MaterialThickness * L);
+  const double h = 0.8;
+  const double tauMax = -std::log(1.0 - settings.MaterialOpacity) / (settings.MaterialThickness * h);
   etf::GaussianMixture m;
   m.Add(Component(0.6, 0.0, 0.0, 1.0, 1.0, 0.0));    // air, on the mode
   m.Add(Component(0.1, 100.0, 10.0, 5.0, 3.0, 0.2)); // a material far away
   m.Add(Component(0.3, 6.0, 0.0, 2.0, 2.0, 0.0));    // 3 sigma from the mode
-  const etf::OpacitySuggestion s = etf::SuggestOpacities(m, mode, L, 1.0, settings);
+  const etf::OpacitySuggestion s = etf::SuggestOpacities(m, mode, L, h, 1.0, settings);
   Check(s.Background.size() == 3, "one decision per component");
   if (s.Background.size() != 3)
   {
@@ -56,7 +57,7 @@ void TestClosedForm()
     s.BackgroundRayOpacity);
 
   // Opacity unit distance: same extinction, opacity of a segment u long.
-  const etf::OpacitySuggestion half = etf::SuggestOpacities(m, mode, L, 0.5, settings);
+  const etf::OpacitySuggestion half = etf::SuggestOpacities(m, mode, L, h, 0.5, settings);
   Check(std::abs(half.PeakOpacity[1] - (1.0 - std::exp(-0.5 * tauMax))) < 1e-12,
     "unit distance scales the peak opacity", half.PeakOpacity[1]);
 }
@@ -81,8 +82,8 @@ void TestRandomMixtures()
     }
     const double mode[2] = { 40.0 * u(rng), 5.0 * u(rng) };
     const double L = 10.0 + 500.0 * u(rng);
-    const etf::OpacitySuggestion s = etf::SuggestOpacities(m, mode, L, 1.0);
-    const etf::OpacitySuggestion r = etf::SuggestOpacities(reweighted, mode, L, 1.0);
+    const etf::OpacitySuggestion s = etf::SuggestOpacities(m, mode, L, 1.0, 1.0);
+    const etf::OpacitySuggestion r = etf::SuggestOpacities(reweighted, mode, L, 1.0, 1.0);
     worst = std::max(worst, s.BackgroundRayOpacity);
     bool same = s.PeakOpacity == r.PeakOpacity && s.Background == r.Background;
     if (!same)
@@ -109,12 +110,13 @@ void TestInvalidInput()
   m.Add(Component(1.0, 0.0, 0.0, 1.0, 1.0, 0.0));
   const double mode[2] = { 0.0, 0.0 };
   const double bad[2] = { NAN, 0.0 };
-  Check(etf::SuggestOpacities(m, mode, 0.0, 1.0).PeakOpacity.empty(), "zero extent: empty");
-  Check(etf::SuggestOpacities(m, mode, 1.0, -1.0).PeakOpacity.empty(), "negative unit distance: empty");
-  Check(etf::SuggestOpacities(m, bad, 1.0, 1.0).PeakOpacity.empty(), "NaN mode: empty");
+  Check(etf::SuggestOpacities(m, mode, 0.0, 1.0, 1.0).PeakOpacity.empty(), "zero extent: empty");
+  Check(etf::SuggestOpacities(m, mode, 1.0, 1.0, -1.0).PeakOpacity.empty(), "negative unit distance: empty");
+  Check(etf::SuggestOpacities(m, mode, 1.0, 0.0, 1.0).PeakOpacity.empty(), "zero voxel size: empty");
+  Check(etf::SuggestOpacities(m, bad, 1.0, 1.0, 1.0).PeakOpacity.empty(), "NaN mode: empty");
   etf::GaussianMixture singular;
   singular.Add(Component(1.0, 0.0, 0.0, 0.0, 0.0, 0.0));
-  const etf::OpacitySuggestion s = etf::SuggestOpacities(singular, mode, 1.0, 1.0);
+  const etf::OpacitySuggestion s = etf::SuggestOpacities(singular, mode, 1.0, 1.0, 1.0);
   Check(s.PeakOpacity.size() == 1 && std::isfinite(s.PeakOpacity[0]), "singular covariance: finite");
 }
 } // namespace

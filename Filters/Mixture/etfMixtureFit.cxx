@@ -1,5 +1,8 @@
 #include "etfMixtureFit.h"
 
+#include "OpacitySuggestion.h"
+#include "vtkImageData.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
@@ -10,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -218,13 +222,24 @@ void FillMixtureTable(vtkTable* table, const etf::GaussianMixture& mixture, cons
   {
     table->AddColumn(columns[c]);
   }
+  if (provenance.VoxelFractions.size() == mixture.Size())
+  {
+    vtkNew<vtkDoubleArray> fractions;
+    fractions->SetName("VoxelFraction");
+    fractions->SetNumberOfTuples(static_cast<vtkIdType>(mixture.Size()));
+    for (std::size_t j = 0; j < mixture.Size(); ++j)
+    {
+      fractions->SetValue(static_cast<vtkIdType>(j), provenance.VoxelFractions[j]);
+    }
+    table->AddColumn(fractions);
+  }
   vtkFieldData* fields = table->GetFieldData();
   vtkETFFeatureSpace* space = provenance.FeatureSpace;
   AddStrings(fields, "FeatureSpace", { space->Describe() });
   AddStrings(fields, "FeatureMode", { space->GetModeAsString() });
   AddStrings(fields, "FeatureArrays", { space->GetArrayName(0), space->GetArrayName(1) });
   AddStrings(fields, "AxisLabels", { space->GetAxisLabel(0), space->GetAxisLabel(1) });
-  AddStrings(fields, "Weighting", { "VoxelCount" });
+  AddStrings(fields, "Weighting", { provenance.Weighting });
   AddStrings(fields, "FittingMode", { provenance.FittingMode });
   AddDoubles(fields, "BinWidths", provenance.BinWidths, 2);
   AddDoubles(fields, "UsedRange", provenance.UsedRange, 4);
@@ -259,4 +274,129 @@ void ApplyMixtureKeepingLockedEdits(vtkEllipsoidalGaussianTransferFunction* set,
   }
 }
 
+} // namespace etf_filters
+
+namespace etf_filters
+{
+etf::WeightedSamples LogWeighted(const etf::WeightedSamples& counts)
+{
+  etf::WeightedSamples weighted = counts;
+  for (double& w : weighted.Weights)
+  {
+    w = std::log1p(w);
+  }
+  return weighted;
+}
+
+std::vector<double> VoxelFractions(const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts)
+{
+  std::vector<double> owned(mixture.Size(), 0.0);
+  const double total = counts.TotalWeight();
+  if (mixture.Empty() || !(total > 0.0))
+  {
+    return owned;
+  }
+  std::vector<double> logWeights(mixture.Size());
+  for (std::size_t j = 0; j < mixture.Size(); ++j)
+  {
+    logWeights[j] = std::log(std::max(mixture[j].Weight, 1e-300));
+  }
+  for (std::size_t i = 0; i < counts.Size(); ++i)
+  {
+    std::size_t best = 0;
+    double bestLog = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < mixture.Size(); ++j)
+    {
+      const double l = logWeights[j] + mixture.ComponentLogDensity(j, counts.Point(i));
+      if (l > bestLog)
+      {
+        bestLog = l;
+        best = j;
+      }
+    }
+    owned[best] += counts.Weights[i];
+  }
+  for (double& f : owned)
+  {
+    f /= total;
+  }
+  return owned;
+}
+
+double MeanVoxelSize(vtkImageData* image)
+{
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (image)
+  {
+    image->GetSpacing(spacing);
+  }
+  const double mean = (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+  return mean > 0.0 && std::isfinite(mean) ? mean : 1.0;
+}
+
+double SmallestExtent(vtkImageData* image)
+{
+  if (!image)
+  {
+    return 0.0;
+  }
+  int dims[3];
+  double spacing[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  double smallest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double side = (dims[a] - 1) * std::abs(spacing[a]);
+    if (dims[a] > 1 && side > 0.0 && (smallest == 0.0 || side < smallest))
+    {
+      smallest = side;
+    }
+  }
+  return smallest;
+}
+
+double ApplySuggestedOpacities(vtkEllipsoidalGaussianTransferFunction* set,
+  const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts, double smallestExtent,
+  double voxelSize, double unitDistance)
+{
+  if (counts.Size() == 0 || !(smallestExtent > 0.0) ||
+    set->GetNumberOfFunctions() != static_cast<int>(mixture.Size()))
+  {
+    return 0.0;
+  }
+  std::size_t mode = 0;
+  for (std::size_t i = 1; i < counts.Size(); ++i)
+  {
+    mode = counts.Weights[i] > counts.Weights[mode] ? i : mode;
+  }
+  const etf::OpacitySuggestion suggestion =
+    etf::SuggestOpacities(mixture, counts.Point(mode), smallestExtent, voxelSize, unitDistance);
+  if (suggestion.PeakOpacity.size() != mixture.Size())
+  {
+    return 0.0;
+  }
+  for (std::size_t j = 0; j < mixture.Size(); ++j)
+  {
+    if (mixture[j].Locked)
+    {
+      continue; // the user's own edits
+    }
+    const int index = static_cast<int>(j);
+    set->SetVisibility(index, !suggestion.Background[j]);
+    double opacity = suggestion.PeakOpacity[j];
+    if (suggestion.Background[j])
+    {
+      // Shown by the user, alone it leaves the whole budget on the test ray:
+      // a faint veil, not the opaque box that opacity = weight gives.
+      const etf::OpacitySuggestionSettings settings;
+      const double tauMax = etf::MaterialExtinction(voxelSize, settings);
+      const double tau = -std::log(1.0 - settings.BackgroundOpacity) /
+        (std::max(suggestion.FalloffAtMode[j], 1e-300) * smallestExtent);
+      opacity = 1.0 - std::exp(-std::min(tau, tauMax) * unitDistance);
+    }
+    set->SetPeakOpacity(index, opacity);
+  }
+  return suggestion.BackgroundRayOpacity;
+}
 } // namespace etf_filters

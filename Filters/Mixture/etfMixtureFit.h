@@ -11,8 +11,10 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 class vtkETFFeatureSpace;
+class vtkImageData;
 class vtkEllipsoidalGaussianTransferFunction;
 class vtkTable;
 
@@ -48,6 +50,9 @@ struct FitProvenance
 {
   vtkETFFeatureSpace* FeatureSpace = nullptr;
   const char* FittingMode = "";
+  const char* Weighting = "VoxelCount";
+  /// Per component, the fraction of voxels it owns (may be empty).
+  std::vector<double> VoxelFractions;
   double BinWidths[2] = { 0.0, 0.0 };
   double UsedRange[4] = { 0.0, 0.0, 0.0, 0.0 };
   double MeanLogLikelihood = 0.0;
@@ -61,6 +66,26 @@ void FillMixtureTable(vtkTable* table, const etf::GaussianMixture& mixture, cons
 /// weight), then give each locked ETF back the colour, opacity and visibility
 /// it had in set: set starts as a copy of the input model.
 void ApplyMixtureKeepingLockedEdits(vtkEllipsoidalGaussianTransferFunction* set, const etf::GaussianMixture& mixture);
+/// The samples with each weight w replaced by log(1 + w) (LOG_COUNTS).
+etf::WeightedSamples LogWeighted(const etf::WeightedSamples& counts);
+
+/// Per component, the fraction of the total count whose sample it wins by
+/// posterior probability (the fraction of voxels it "owns").
+std::vector<double> VoxelFractions(const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts);
+
+/// The mean voxel spacing of an image (1 when none is usable).
+double MeanVoxelSize(vtkImageData* image);
+
+/// The smallest side of an image's box in world units, over the axes with
+/// more than one point (0 for a single point or no image).
+double SmallestExtent(vtkImageData* image);
+
+/// Peak opacities and hidden background of the unlocked ETFs of set (which
+/// holds mixture) by etf::SuggestOpacities, with the test ray at the most
+/// common sample of counts. Returns the test ray's opacity.
+double ApplySuggestedOpacities(vtkEllipsoidalGaussianTransferFunction* set,
+  const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts, double smallestExtent,
+  double voxelSize, double unitDistance);
 } // namespace etf_filters
 
 #endif

@@ -38,6 +38,9 @@ struct vtkGMMHistogramFilter::Internals
 {
   etf_filters::HistogramStage Stage;
   vtkETFFeatureHistogram* Histogram;
+  // The input box's smallest side in world units (the suggestions' test ray).
+  double SmallestExtent = 0.0;
+  double VoxelSize = 1.0;
 
   explicit Internals(vtkAlgorithm* owner)
     : Stage(owner)
@@ -267,6 +270,41 @@ void vtkGMMHistogramFilter::SetComponentCountCriterion(int criterion)
   }
 }
 
+void vtkGMMHistogramFilter::SetBinWeighting(int weighting)
+{
+  if (weighting != COUNTS && weighting != LOG_COUNTS)
+  {
+    vtkErrorMacro("SetBinWeighting(" << weighting << "): not COUNTS or LOG_COUNTS; it stays "
+                                     << this->BinWeighting << ".");
+    return;
+  }
+  if (this->BinWeighting != weighting)
+  {
+    this->BinWeighting = weighting;
+    this->Modified();
+  }
+}
+
+const char* vtkGMMHistogramFilter::GetBinWeightingAsString()
+{
+  return this->BinWeighting == COUNTS ? "VoxelCount" : "LogVoxelCount";
+}
+
+void vtkGMMHistogramFilter::SetOpacityUnitDistance(double distance)
+{
+  if (!(distance > 0.0) || !std::isfinite(distance))
+  {
+    vtkErrorMacro("SetOpacityUnitDistance(" << distance << "): must be finite and > 0; it stays "
+                                            << this->OpacityUnitDistance << ".");
+    return;
+  }
+  if (this->OpacityUnitDistance != distance)
+  {
+    this->OpacityUnitDistance = distance;
+    this->Modified();
+  }
+}
+
 void vtkGMMHistogramFilter::SetFittingMode(int mode)
 {
   if (mode != ONE_ROUND && mode != MULTI_ROUND)
@@ -456,6 +494,8 @@ int vtkGMMHistogramFilter::RequestData(
   {
     return 0;
   }
+  this->Impl->SmallestExtent = etf_filters::SmallestExtent(input);
+  this->Impl->VoxelSize = etf_filters::MeanVoxelSize(input);
   if (this->FitMixture)
   {
     // ONE_ROUND ignores the input model; MULTI_ROUND grows it.
@@ -509,7 +549,10 @@ bool vtkGMMHistogramFilter::Internals::Fit(
   request.NonEmptyBins = static_cast<std::size_t>(self->GetNumberOfNonEmptyBins());
   request.ComponentLimit = ComponentLimit;
   mixture = model ? model->ToMixture() : etf::GaussianMixture(2);
-  const etf_filters::FitOutcome outcome = etf_filters::FitMixture(self->Impl->Stage.GetSamples(), mixture, request);
+  const etf::WeightedSamples& counts = self->Impl->Stage.GetSamples();
+  const etf_filters::FitOutcome outcome = self->BinWeighting == LOG_COUNTS
+    ? etf_filters::FitMixture(etf_filters::LogWeighted(counts), mixture, request)
+    : etf_filters::FitMixture(counts, mixture, request);
   if (!outcome.Warning.empty())
   {
     vtkWarningWithObjectMacro(self, << outcome.Warning);
@@ -531,12 +574,21 @@ void vtkGMMHistogramFilter::Internals::WriteOutputs(vtkGMMHistogramFilter* self,
     result->DeepCopy(model);
   }
   etf_filters::ApplyMixtureKeepingLockedEdits(result, mixture);
+  self->BackgroundRayOpacity = 0.0;
+  if (self->SuggestOpacities)
+  {
+    self->BackgroundRayOpacity = etf_filters::ApplySuggestedOpacities(result, mixture,
+      self->Impl->Stage.GetSamples(), self->Impl->SmallestExtent, self->Impl->VoxelSize,
+      self->OpacityUnitDistance);
+  }
   result->SetFeatureSpace(h->GetUsedFeatureSpace());
   // A fresh output: the set, with no undo history of how it was made.
   set->DeepCopy(result);
   etf_filters::FitProvenance provenance;
   provenance.FeatureSpace = h->GetUsedFeatureSpace();
   provenance.FittingMode = self->FittingMode == MULTI_ROUND ? "MultiRound" : "OneRound";
+  provenance.Weighting = self->GetBinWeightingAsString();
+  provenance.VoxelFractions = etf_filters::VoxelFractions(mixture, self->Impl->Stage.GetSamples());
   h->GetBinWidths(provenance.BinWidths);
   h->GetUsedRange(0, provenance.UsedRange);
   h->GetUsedRange(1, provenance.UsedRange + 2);
@@ -556,6 +608,10 @@ void vtkGMMHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfComponentsToInsert: " << this->NumberOfComponentsToInsert << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "FitMixture: " << (this->FitMixture ? "On" : "Off") << "\n";
+  os << indent << "BinWeighting: " << this->GetBinWeightingAsString() << "\n";
+  os << indent << "SuggestOpacities: " << (this->SuggestOpacities ? "On" : "Off") << "\n";
+  os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
+  os << indent << "BackgroundRayOpacity: " << this->BackgroundRayOpacity << "\n";
   os << indent << "MeanLogLikelihood: " << this->MeanLogLikelihood << "\n";
   os << indent << "InputModel: " << this->GetInputModel() << "\n";
   os << indent << "Histogram:\n";

@@ -27,15 +27,18 @@
  * port 0: NumberOfBins[0] x NumberOfBins[1] x 1 in feature units, scalars
  * "Count").
  * Output port 1 (OUTPUT_COMPONENTS): vtkTable, one row per component, columns
- * Weight, Mean0, Mean1, Cov00, Cov01, Cov11 in feature units; its field data
+ * Weight, Mean0, Mean1, Cov00, Cov01, Cov11 in feature units and
+ * VoxelFraction (the fraction of the voxels whose bin the component wins by
+ * posterior probability); its field data
  * say what produced it: "FeatureSpace" (vtkETFFeatureSpace::Describe),
  * "FeatureMode", "FeatureArrays" and "AxisLabels" (2 strings each),
- * "Weighting" ("VoxelCount": samples are bin centroids weighted by their
- * voxel counts), "FittingMode", "BinWidths" (2), "UsedRange" (min0, max0,
+ * "Weighting" ("VoxelCount" or "LogVoxelCount": the samples are bin
+ * centroids weighted by their voxel counts or by log(1 + count)), "FittingMode", "BinWidths" (2), "UsedRange" (min0, max0,
  * min1, max1) and "MeanLogLikelihood".
  * Output port 2 (OUTPUT_MODEL): the fitted ETF set, a
- * vtkEllipsoidalGaussianTransferFunction (colours automatic, peak opacity =
- * weight, except for locked ETFs of the input model) carrying a copy of the
+ * vtkEllipsoidalGaussianTransferFunction (colours automatic, peak opacities
+ * and hidden background from SuggestOpacities, except for locked ETFs of the
+ * input model) carrying a copy of the
  * feature space with the arrays named and axis labels, e.g. "value
  * (density)" and "gradient magnitude (per world unit)". GetTransferFunction()
  * returns this output; connect it with GetOutputPort(2).
@@ -102,6 +105,11 @@ public:
     FIXED = 0,
     BIC = 1,
     LIKELIHOOD_GAIN = 2
+  };
+  enum BinWeightings
+  {
+    COUNTS = 0,
+    LOG_COUNTS = 1
   };
   enum InputPorts
   {
@@ -234,6 +242,53 @@ public:
    */
   int InsertComponents(int n) VTK_EXPECTS(1 <= n && n <= 64);
 
+  /**
+   * How a non-empty bin weighs in the fit: LOG_COUNTS (initial value),
+   * log(1 + its voxel count), so the mixture models the log histogram the
+   * plot shows and a material's influence follows its extent in feature space
+   * rather than its voxel count (air around the object barely matters); or
+   * COUNTS, its voxel count: the paper's per-voxel likelihood (Eq. 4), which
+   * spends most components on air and its noise. Documentation/suggestions.md
+   * gives the measurements behind the default. Anything else is an error.
+   */
+  void SetBinWeighting(int weighting) VTK_EXPECTS(0 <= weighting && weighting <= 1);
+  /** How a non-empty bin weighs in the fit (COUNTS or LOG_COUNTS). */
+  vtkGetMacro(BinWeighting, int);
+  /** Weigh each bin by its voxel count (the paper). */
+  void SetBinWeightingToCounts() { this->SetBinWeighting(COUNTS); }
+  /** Weigh each bin by log(1 + voxel count) (the initial setting). */
+  void SetBinWeightingToLogCounts() { this->SetBinWeighting(LOG_COUNTS); }
+  /** "VoxelCount" or "LogVoxelCount": what the table's "Weighting" field says. */
+  const char* GetBinWeightingAsString();
+
+  /**
+   * On (initial value): the output set's peak opacities and hidden flags come
+   * from the automatic rule of Core/OpacitySuggestion.h (Documentation/
+   * suggestions.md): ETFs that would fog a ray through the background start
+   * hidden, the visible ones together leave at most 5% opacity on it, and the
+   * mixture weights play no part. Off: peak opacity = weight and every ETF
+   * visible (the paper). Locked ETFs of an input model keep their own.
+   */
+  vtkSetMacro(SuggestOpacities, bool);
+  /** Whether the automatic opacity and background rule is applied. */
+  vtkGetMacro(SuggestOpacities, bool);
+  /** Apply the automatic opacity and background rule (the initial setting). */
+  void SuggestOpacitiesOn() { this->SetSuggestOpacities(true); }
+  /** Peak opacity = weight, every ETF visible. */
+  void SuggestOpacitiesOff() { this->SetSuggestOpacities(false); }
+  /**
+   * The vtkVolumeProperty ScalarOpacityUnitDistance the suggested peak
+   * opacities are meant for (> 0). Initial value 1.
+   */
+  void SetOpacityUnitDistance(double distance);
+  /** The opacity unit distance the suggested peak opacities are meant for. */
+  vtkGetMacro(OpacityUnitDistance, double);
+  /**
+   * Opacity the visible ETFs leave on the test ray through the background at
+   * the last execution (<= 0.05 with SuggestOpacities on; 0 before any fit).
+   */
+  vtkGetMacro(BackgroundRayOpacity, double);
+
   /** Off: the histogram only, ports 1 and 2 empty. Initial value on. */
   vtkSetMacro(FitMixture, bool);
   /** Whether the mixture is fitted. */
@@ -261,7 +316,11 @@ public:
   vtkIdType GetNumberOfOutOfRangeVoxels();
   /** Non-empty bins (the fitted samples) at the last execution. */
   vtkIdType GetNumberOfNonEmptyBins();
-  /** Mean log-likelihood per unit weight of the fitted mixture on the samples. */
+  /**
+   * Mean log-likelihood per voxel of the fitted mixture (on the bin
+   * centroids weighted by their voxel counts, whatever the BinWeighting, so
+   * that fits with either weighting compare).
+   */
   vtkGetMacro(MeanLogLikelihood, double);
 
   /** Includes the feature space's MTime. */
@@ -295,6 +354,10 @@ protected:
   unsigned int Seed = 1;
   int NumberOfComponentsToInsert = 0;
   bool FitMixture = true;
+  int BinWeighting = LOG_COUNTS;
+  bool SuggestOpacities = true;
+  double OpacityUnitDistance = 1.0;
+  double BackgroundRayOpacity = 0.0;
   double MeanLogLikelihood = 0.0;
 
 private:

@@ -290,8 +290,17 @@ void CheckTableRows(vtkGMMHistogramFilter* filter)
   {
     ETF_CHECK(table->GetColumnByName(name) != nullptr);
   }
-  ETF_CHECK(table->GetNumberOfColumns() == 6);
+  ETF_CHECK(table->GetNumberOfColumns() == 7);
   ETF_CHECK(table->GetNumberOfRows() == tf->GetNumberOfFunctions());
+  // Every voxel is owned by exactly one component.
+  double owned = 0.0;
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    const double f = table->GetValueByName(r, "VoxelFraction").ToDouble();
+    ETF_CHECK(f >= 0.0 && f <= 1.0);
+    owned += f;
+  }
+  ETF_CHECK_NEAR(owned, 1.0, 1e-9);
   double weights = 0.0;
   for (vtkIdType r = 0; r < table->GetNumberOfRows() && r < tf->GetNumberOfFunctions(); ++r)
   {

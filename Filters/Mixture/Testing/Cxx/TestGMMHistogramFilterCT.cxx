@@ -60,6 +60,9 @@ void CheckVolume(const std::string& dataDir, const Expectation& e)
   reader->SetFileName((dataDir + "/" + e.File).c_str());
   vtkNew<vtkGMMHistogramFilter> filter;
   filter->SetInputConnection(reader->GetOutputPort());
+  // The paper's weighting (Eq. 4): these expectations are about count-weighted
+  // fits; TestGMMHistogramFilterSuggestions covers the default.
+  filter->SetBinWeightingToCounts();
   reader->Update();
   const auto start = std::chrono::steady_clock::now();
   filter->Update();

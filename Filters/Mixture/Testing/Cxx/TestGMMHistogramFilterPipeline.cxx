@@ -141,12 +141,19 @@ void TestOutputsOnPorts()
 
   // The table says what produced it.
   vtkTable* table = fit->GetTableOutput();
-  ETF_CHECK(table->GetNumberOfColumns() == 6);
+  ETF_CHECK(table->GetNumberOfColumns() == 7);
+  ETF_CHECK(table->GetColumnByName("VoxelFraction") != nullptr);
   ETF_CHECK(FieldString(table, "FeatureSpace") == space->Describe());
   ETF_CHECK(FieldString(table, "FeatureMode") == "ValueGradientMagnitude");
   ETF_CHECK(FieldString(table, "FeatureArrays", 0) == "density");
   ETF_CHECK(FieldString(table, "AxisLabels", 1) == "gradient magnitude (per world unit)");
-  ETF_CHECK(FieldString(table, "Weighting") == "VoxelCount");
+  ETF_CHECK(FieldString(table, "Weighting") == "LogVoxelCount");
+  fit->SetBinWeightingToCounts();
+  fit->Update();
+  ETF_CHECK(FieldString(fit->GetTableOutput(), "Weighting") == "VoxelCount");
+  fit->SetBinWeightingToLogCounts();
+  fit->Update();
+  table = fit->GetTableOutput();
   ETF_CHECK(FieldString(table, "FittingMode") == "OneRound");
   ETF_CHECK(FieldDouble(table, "UsedRange", 1) == fit->GetUsedRange(0)[1]);
   ETF_CHECK(FieldDouble(table, "BinWidths", 1) == fit->GetBinWidths()[1]);

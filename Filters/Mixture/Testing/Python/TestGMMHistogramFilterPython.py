@@ -38,7 +38,8 @@ def main():
     check(isinstance(tf, vtkEllipsoidalGaussianTransferFunction), "GetTransferFunction type")
     table = gmm.GetOutputDataObject(1)
     columns = [table.GetColumnName(c) for c in range(table.GetNumberOfColumns())]
-    check(columns == ["Weight", "Mean0", "Mean1", "Cov00", "Cov01", "Cov11"], "table columns %s" % columns)
+    check(columns == ["Weight", "Mean0", "Mean1", "Cov00", "Cov01", "Cov11", "VoxelFraction"],
+          "table columns %s" % columns)
     check(table.GetNumberOfRows() == 4, "4 rows with FIXED k = 4, got %d" % table.GetNumberOfRows())
     check(tf.GetNumberOfFunctions() == table.GetNumberOfRows(), "one ETF per table row")
     weights = sum(table.GetValueByName(r, "Weight").ToDouble() for r in range(table.GetNumberOfRows()))
