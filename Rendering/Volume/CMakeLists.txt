@@ -25,7 +25,17 @@ endforeach ()
 
 vtk_module_add_module(vtketf::ETFRenderingVolume
   CLASSES ${classes}
-  SOURCES vtkEllipsoidalGaussianVolumeBlocks.cxx ${shader_sources}
-  PRIVATE_HEADERS vtkEllipsoidalGaussianVolumeBlocks.h ${shader_headers})
+  SOURCES
+    vtkEllipsoidalGaussianVolumeBlocks.cxx
+    vtkEllipsoidalGaussianVolumeFunctions.cxx
+    vtkEllipsoidalGaussianVolumeInput.cxx
+    vtkEllipsoidalGaussianVolumeShader.cxx
+    ${shader_sources}
+  PRIVATE_HEADERS
+    vtkEllipsoidalGaussianVolumeBlocks.h
+    vtkEllipsoidalGaussianVolumeFunctions.h
+    vtkEllipsoidalGaussianVolumeInput.h
+    vtkEllipsoidalGaussianVolumeShader.h
+    ${shader_headers})
 vtk_module_link(vtketf::ETFRenderingVolume PRIVATE vtketf::Core)
 

@@ -27,13 +27,17 @@ bool vtkEllipsoidalGaussianVolumeBlocks::IsActive(int block) const
 
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeBlocks::Update(
-  vtkImageData* input, vtkDataArray* scalars, bool twoFields)
+  vtkImageData* input, vtkDataArray* scalars, bool twoFields, const int components[2])
 {
+  const int c1 = twoFields ? components[1] : -1;
   if (scalars == this->BuiltScalars && scalars->GetMTime() == this->BuiltScalarsMTime &&
-    input->GetMTime() == this->BuiltInputMTime && twoFields == this->BuiltTwoFields)
+    input->GetMTime() == this->BuiltInputMTime && twoFields == this->BuiltTwoFields &&
+    components[0] == this->BuiltComponents[0] && c1 == this->BuiltComponents[1])
   {
     return false;
   }
+  this->BuiltComponents[0] = components[0];
+  this->BuiltComponents[1] = c1;
   this->ComputeBoxes(input, scalars, twoFields);
   this->BuiltScalars = scalars;
   this->BuiltScalarsMTime = scalars->GetMTime();
@@ -68,13 +72,21 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
   this->BlockDiagonal =
     b * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
 
+  // The components read, as floats; non-finite values are counted here (in
+  // double, before the cast) and skipped below.
   std::vector<float> c0(n), c1(twoFields ? n : 0);
+  this->NonFiniteValues = 0;
+  this->Values = twoFields ? 2 * n : n;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    c0[i] = static_cast<float>(scalars->GetComponent(i, 0));
+    const double v0 = scalars->GetComponent(i, this->BuiltComponents[0]);
+    this->NonFiniteValues += std::isfinite(v0) ? 0 : 1;
+    c0[i] = static_cast<float>(v0);
     if (twoFields)
     {
-      c1[i] = static_cast<float>(scalars->GetComponent(i, 1));
+      const double v1 = scalars->GetComponent(i, this->BuiltComponents[1]);
+      this->NonFiniteValues += std::isfinite(v1) ? 0 : 1;
+      c1[i] = static_cast<float>(v1);
     }
   }
   auto at = [&](int i, int j, int k) {
@@ -83,6 +95,7 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
 
   const int nb = this->GetNumberOfBlocks();
   this->Boxes.assign(4 * static_cast<size_t>(nb), 0.0f);
+  this->Empty.assign(static_cast<size_t>(nb), 0);
   for (int bk = 0; bk < this->Counts[2]; ++bk)
   {
     for (int bj = 0; bj < this->Counts[1]; ++bj)
@@ -110,6 +123,10 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
             {
               const vtkIdType id =
                 i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+              if (!std::isfinite(c0[id]) || (twoFields && !std::isfinite(c1[id])))
+              {
+                continue; // a transparent sample on the GPU
+              }
               f0lo = std::min(f0lo, c0[id]);
               f0hi = std::max(f0hi, c0[id]);
               if (twoFields)
@@ -128,6 +145,10 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
               g[2] = static_cast<float>((at(i, j, std::min(k + 1, dims[2] - 1)) -
                                           at(i, j, std::max(k - 1, 0))) /
                 (2.0 * spacing[2]));
+              if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !std::isfinite(g[2]))
+              {
+                continue; // its stencil reads a non-finite voxel
+              }
               for (int a = 0; a < 3; ++a)
               {
                 glo[a] = std::min(glo[a], g[a]);
@@ -136,6 +157,12 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
               gmax = std::max(gmax, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
             }
           }
+        }
+        const int block = bi + this->Counts[0] * (bj + this->Counts[1] * bk);
+        if (f0lo > f0hi || (!twoFields && glo[0] > ghi[0]))
+        {
+          this->Empty[block] = 1; // no finite feature: nothing to draw here
+          continue;
         }
         if (!twoFields)
         {
@@ -149,7 +176,6 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
           f1lo = static_cast<float>(std::sqrt(near2));
           f1hi = gmax;
         }
-        const int block = bi + this->Counts[0] * (bj + this->Counts[1] * bk);
         float* box = &this->Boxes[4 * static_cast<size_t>(block)];
         // Widen by a float ulp-scale margin: the GPU interpolates in float.
         const float m0 = 1e-4f * (std::abs(f0lo) + std::abs(f0hi)) + 1e-6f;
@@ -172,6 +198,10 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
   const int nb = this->GetNumberOfBlocks();
   for (int block = 0; block < nb; ++block)
   {
+    if (this->Empty[block])
+    {
+      continue;
+    }
     const float* box = this->GetBox(block);
     const double lo[2] = { box[0], box[2] };
     const double hi[2] = { box[1], box[3] };

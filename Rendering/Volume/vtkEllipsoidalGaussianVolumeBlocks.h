@@ -12,6 +12,12 @@
  * between the distance from the origin to the box of the voxel gradient
  * components and the largest voxel gradient magnitude.
  *
+ * Non-finite values (NaN, Inf) take no part in the boxes: the shader treats a
+ * sample that reads one as transparent, and a voxel gradient whose stencil
+ * holds one is left out too. The pass that builds the boxes also counts them
+ * (GetNumberOfNonFiniteValues), so that count costs no second pass. A block
+ * with no finite feature at all is never active.
+ *
  * A block is active when sum_j tau_j diag max_{box} g_j exceeds the optical
  * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, its box maximum from etf::MaximumGaussianOverBox
  * of Core/BoxBound.h, diag the block's
@@ -40,14 +46,23 @@ public:
     double Tau;          // extinction per world unit at the centre
   };
 
-  /** Rebuild the boxes if the input changed; returns true when rebuilt. */
-  bool Update(vtkImageData* input, vtkDataArray* scalars, bool twoFields);
+  /**
+   * Rebuild the boxes if the input, its scalars, the mode or the components
+   * changed; returns true when rebuilt. components[a] is the scalar component
+   * of feature axis a (axis 1 is read only when twoFields).
+   */
+  bool Update(vtkImageData* input, vtkDataArray* scalars, bool twoFields, const int components[2]);
 
   /** Set the active flags for these Gaussians; opticalDepth is the per-block bound. */
   void ComputeActiveFlags(const std::vector<Gaussian>& gaussians, double opticalDepth);
 
   int GetBlockSize() const { return this->BlockSize; }
   void GetBlockCounts(int counts[3]) const;
+  int* GetBlockCounts() { return this->Counts; }
+  /** Values of the components read that are NaN or infinite (counted by the last rebuild). */
+  vtkIdType GetNumberOfNonFiniteValues() const { return this->NonFiniteValues; }
+  /** Values read by the last rebuild (voxels times components read). */
+  vtkIdType GetNumberOfValues() const { return this->Values; }
   int GetNumberOfBlocks() const;
   int GetNumberOfActiveBlocks() const { return this->ActiveBlocks; }
   /** Always MaximumWords words; bit (i % 32) of word i / 32 is block i. */
@@ -58,11 +73,15 @@ public:
 
 private:
   void ComputeBoxes(vtkImageData* input, vtkDataArray* scalars, bool twoFields);
+  std::vector<char> Empty; // 1: the block has no finite feature
 
   vtkDataArray* BuiltScalars = nullptr;
   vtkMTimeType BuiltScalarsMTime = 0;
   vtkMTimeType BuiltInputMTime = 0;
   bool BuiltTwoFields = false;
+  int BuiltComponents[2] = { -1, -1 };
+  vtkIdType NonFiniteValues = 0;
+  vtkIdType Values = 0;
   int BlockSize = 8;
   int Counts[3] = { 0, 0, 0 };
   double BlockDiagonal = 0.0;

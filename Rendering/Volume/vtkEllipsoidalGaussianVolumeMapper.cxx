@@ -2,101 +2,46 @@
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeBlocks.h"
+#include "vtkEllipsoidalGaussianVolumeFunctions.h"
+#include "vtkEllipsoidalGaussianVolumeInput.h"
+#include "vtkEllipsoidalGaussianVolumeShader.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkETFFeatureSpace.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
-#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkUniforms.h"
 #include "vtkVolume.h"
 #include "vtkVolumeInputHelper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkVolumeTexture.h"
-
-#include "etfSegmentIntegral.h"
-#include "etfShadingDec.h"
-#include "etfShadingExit.h"
-#include "etfShadingImpl.h"
-#include "etfShadingInit.h"
-#include "etfTerminationDec.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-#include <string>
+#include <cstring>
+#include <initializer_list>
 #include <vector>
 
 namespace
 {
-constexpr int MaximumFunctions = 16;
+constexpr int MaximumFunctions = vtkEllipsoidalGaussianVolumeFunctions::MaximumFunctions;
 constexpr int ErfTableSize = 1024;
 constexpr double ErfTableRange = 4.0;
 // Total optical depth empty-space skipping may drop along a ray (1/256: at
 // most one 8-bit grey level of opacity or colour).
 constexpr double SkippingOpticalDepth = 1.0 / 256.0;
-
-// The ETFs as the shader's uniform arrays, padded to MaximumFunctions.
-struct PackedFunctions
-{
-  int Count = 0;
-  float Center[MaximumFunctions][2] = {};
-  float Whitening[MaximumFunctions][4] = {};
-  float Tau[MaximumFunctions] = {};
-  float LogTau[MaximumFunctions] = {};
-  float Color[MaximumFunctions][3] = {};
-  double UnitDistance = 1.0;
-
-  bool operator==(const PackedFunctions& o) const
-  {
-    return this->Count == o.Count && this->UnitDistance == o.UnitDistance &&
-      std::equal(&this->Center[0][0], &this->Center[0][0] + 2 * MaximumFunctions, &o.Center[0][0]) &&
-      std::equal(&this->Whitening[0][0], &this->Whitening[0][0] + 4 * MaximumFunctions,
-        &o.Whitening[0][0]) &&
-      std::equal(this->Tau, this->Tau + MaximumFunctions, o.Tau);
-  }
-};
-
-// Maps the raw texture fetch to data units: data = texel * scale + bias. The
-// texture keeps GL's normalisation of the scalar type (unsigned: v / max,
-// signed: v / max), or VTK's own [0,1] mapping of the range for large types.
-void TextureToDataMap(vtkDataArray* scalars, int component, float& scale, float& bias)
-{
-  scale = 1.0f;
-  bias = 0.0f;
-  switch (scalars->GetDataType())
-  {
-    case VTK_UNSIGNED_CHAR:
-      scale = 255.0f;
-      break;
-    case VTK_SIGNED_CHAR:
-      scale = 127.0f;
-      break;
-    case VTK_UNSIGNED_SHORT:
-      scale = 65535.0f;
-      break;
-    case VTK_SHORT:
-      scale = 32767.0f;
-      break;
-    case VTK_FLOAT:
-      break;
-    default:
-    {
-      double* range = scalars->GetFiniteRange(component);
-      float lo = static_cast<float>(range[0]);
-      float hi = static_cast<float>(range[1]);
-      // VTK stores (v - lo) / (hi - lo), with a 1e-6 width for constant data.
-      scale = (hi == lo) ? 1e-6f : hi - lo;
-      bias = lo;
-      break;
-    }
-  }
-}
+// GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, and what VTK's own uniforms may take.
+constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
+constexpr int UniformReserve = 512;
 
 std::vector<float> MakeErfTable()
 {
@@ -108,33 +53,97 @@ std::vector<float> MakeErfTable()
   }
   return table;
 }
+
+bool HasUniform(vtkUniforms* uniforms, const char* name)
+{
+  for (int i = 0; i < uniforms->GetNumberOfUniforms(); ++i)
+  {
+    if (!std::strcmp(uniforms->GetNthUniformName(i), name))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// RemoveUniform bumps the uniform list's MTime (a shader rebuild) even for a
+// uniform that is not there: remove only what is.
+void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> names)
+{
+  for (const char* name : names)
+  {
+    if (HasUniform(uniforms, name))
+    {
+      uniforms->RemoveUniform(name);
+    }
+  }
+}
 } // namespace
 
 struct vtkEllipsoidalGaussianVolumeMapper::Internals
 {
+  vtkEllipsoidalGaussianVolumeMapper* Self = nullptr;
   vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> TransferFunction;
+  vtkWeakPointer<vtkETFFeatureSpace> ObservedSpace;
+  unsigned long FunctionsObserverTag = 0;
+  unsigned long SpaceObserverTag = 0;
+  vtkNew<vtkCallbackCommand> ModifiedForwarder;
+  vtkTimeStamp TransferFunctionTime; // SetTransferFunction: not a shader change
+  vtkTimeStamp ShaderRebuildTime;    // forces the superclass to rebuild (volume switch)
+  bool ReportShaderConfiguration = false;
+
   vtkNew<vtkCallbackCommand> ShaderObserver;
-  unsigned long ShaderObserverTag = 0;
   bool SawUpdateShaderEvent = false;
+  vtkVolumeTexture* LastTexture = nullptr;
   vtkMTimeType LastUploadTime = 0;
-  std::string LastShaderCode;
-  std::vector<float> ErfTable = MakeErfTable();
-  // Which optional uniform groups the custom uniforms hold now (see GPURender).
-  bool HasErfTable = false;
-  bool HasBlockUniforms = false;
+  vtkWeakPointer<vtkShaderProperty> LastProperty;
 
-  vtkEllipsoidalGaussianVolumeBlocks Blocks;
-  PackedFunctions LastFlagged;
+  vtkEllipsoidalGaussianVolumeShader Shader;
+  vtkEllipsoidalGaussianVolumeInput Input;
+  vtkEllipsoidalGaussianVolumeFunctions Functions;
+  vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
-  int RenderedFunctions = 0;
-
+  vtkEllipsoidalGaussianVolumeBlocks Blocks;
+  std::vector<float> ErfTable = MakeErfTable();
+  vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
-  bool WarnedTooManyFunctions = false;
-  bool WarnedBadInput = false;
+  int UniformComponents = 0;
+  int UniformLimit = 0;
+  vtkWeakPointer<vtkRenderWindow> LimitWindow;
 
   static void OnUpdateShader(vtkObject*, unsigned long, void* clientData, void*)
   {
     static_cast<Internals*>(clientData)->SawUpdateShaderEvent = true;
+  }
+
+  static void OnFunctionsModified(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    // The set (or its feature space) changed: the mapper's GetMTime() already
+    // includes it; tell observers without touching the mapper's own MTime,
+    // which would rebuild the superclass's shader.
+    static_cast<Internals*>(clientData)->Self->InvokeEvent(vtkCommand::ModifiedEvent, nullptr);
+  }
+
+  void Observe(vtkEllipsoidalGaussianTransferFunction* functions)
+  {
+    if (this->TransferFunction)
+    {
+      this->TransferFunction->RemoveObserver(this->FunctionsObserverTag);
+    }
+    if (this->ObservedSpace)
+    {
+      this->ObservedSpace->RemoveObserver(this->SpaceObserverTag);
+    }
+    this->ObservedSpace = nullptr;
+    this->TransferFunction = functions;
+    if (functions)
+    {
+      this->FunctionsObserverTag =
+        functions->AddObserver(vtkCommand::ModifiedEvent, this->ModifiedForwarder);
+      this->ObservedSpace = functions->GetFeatureSpace();
+      this->SpaceObserverTag =
+        this->ObservedSpace->AddObserver(vtkCommand::ModifiedEvent, this->ModifiedForwarder);
+    }
   }
 };
 
@@ -144,35 +153,53 @@ vtkStandardNewMacro(vtkEllipsoidalGaussianVolumeMapper);
 vtkEllipsoidalGaussianVolumeMapper::vtkEllipsoidalGaussianVolumeMapper()
   : Impl(new Internals)
 {
+  this->Impl->Self = this;
   this->Impl->ShaderObserver->SetClientData(this->Impl.get());
   this->Impl->ShaderObserver->SetCallback(&Internals::OnUpdateShader);
-  this->Impl->ShaderObserverTag =
-    this->AddObserver(vtkCommand::UpdateShaderEvent, this->Impl->ShaderObserver);
+  this->AddObserver(vtkCommand::UpdateShaderEvent, this->Impl->ShaderObserver);
+  this->Impl->ModifiedForwarder->SetClientData(this->Impl.get());
+  this->Impl->ModifiedForwarder->SetCallback(&Internals::OnFunctionsModified);
 }
 
 //------------------------------------------------------------------------------
 vtkEllipsoidalGaussianVolumeMapper::~vtkEllipsoidalGaussianVolumeMapper()
 {
-  this->RemoveObserver(this->Impl->ShaderObserverTag);
+  this->Impl->Observe(nullptr);
 }
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeMapper::SetTransferFunction(
   vtkEllipsoidalGaussianTransferFunction* transferFunction)
 {
-  if (this->Impl->TransferFunction != transferFunction)
+  if (this->Impl->TransferFunction == transferFunction)
   {
-    this->Impl->TransferFunction = transferFunction;
-    this->Impl->FlagsValid = false;
-    // No Modified(): the mapper's MTime forces a shader rebuild in the
-    // superclass, and a new set of ETFs only changes uniforms.
+    return;
   }
+  this->Impl->Observe(transferFunction);
+  this->Impl->FlagsValid = false;
+  this->Impl->WarnedNoTransferFunction = false;
+  // Not Modified(): the superclass would rebuild its shader, and another set
+  // of ETFs changes uniforms only. GetMTime() includes this time stamp.
+  this->Impl->TransferFunctionTime.Modified();
+  this->InvokeEvent(vtkCommand::ModifiedEvent, nullptr);
 }
 
 //------------------------------------------------------------------------------
 vtkEllipsoidalGaussianTransferFunction* vtkEllipsoidalGaussianVolumeMapper::GetTransferFunction()
 {
   return this->Impl->TransferFunction;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkEllipsoidalGaussianVolumeMapper::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  if (this->Impl->ReportShaderConfiguration)
+  {
+    return std::max(own, this->Impl->ShaderRebuildTime.GetMTime());
+  }
+  vtkEllipsoidalGaussianTransferFunction* tf = this->Impl->TransferFunction;
+  return std::max({ own, this->Impl->TransferFunctionTime.GetMTime(), tf ? tf->GetMTime() : 0 });
 }
 
 //------------------------------------------------------------------------------
@@ -204,6 +231,11 @@ int vtkEllipsoidalGaussianVolumeMapper::GetBlockSize()
   return this->Impl->Blocks.GetBlockSize();
 }
 
+int* vtkEllipsoidalGaussianVolumeMapper::GetBlockCounts()
+{
+  return this->Impl->Blocks.GetBlockCounts();
+}
+
 void vtkEllipsoidalGaussianVolumeMapper::GetBlockCounts(int counts[3])
 {
   this->Impl->Blocks.GetBlockCounts(counts);
@@ -216,82 +248,41 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfActiveBlocks()
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfRenderedFunctions()
 {
-  return this->Impl->RenderedFunctions;
+  return this->Impl->Functions.GetCount();
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetRenderedFunctionIndex(int i)
+{
+  const std::vector<int>& indices = this->Impl->Functions.GetIndices();
+  if (i < 0 || i >= static_cast<int>(indices.size()))
+  {
+    vtkErrorMacro(<< "GetRenderedFunctionIndex: " << i << " is not in [0, " << indices.size()
+                  << ")");
+    return -1;
+  }
+  return indices[i];
+}
+
+vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
+{
+  return this->Impl->Blocks.GetNumberOfNonFiniteValues();
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
+{
+  // etf_functions, etf_count, etf_texelCorrection; the erf table; the block
+  // words, counts and size.
+  return 4 * 3 * MaximumFunctions + 2 + (this->IntegrationMode == NUMERICAL ? ErfTableSize : 0) +
+    (this->EmptySpaceSkipping ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0);
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetMaximumFragmentUniformComponents()
+{
+  return this->Impl->UniformLimit;
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-// The replacement code for one configuration; the same string means the
-// shader property is left untouched (no rebuild).
-std::string ShadingDeclarations(int mode, bool twoFields, bool skipping)
-{
-  std::ostringstream code;
-  code << "//VTK::Shading::Dec\n"
-       << "#define ETF_F(x) x\n"
-       << "#define ETF_MODE " << mode << "\n"
-       << "#define ETF_MAX_FUNCTIONS " << MaximumFunctions << "\n"
-       << "#define ETF_ERF_TABLE_SIZE " << ErfTableSize << "\n"
-       << "#define ETF_ERF_TABLE_RANGE " << ErfTableRange << "\n";
-  if (twoFields)
-  {
-    code << "#define ETF_TWO_FIELDS\n";
-  }
-  if (skipping)
-  {
-    code << "#define ETF_SKIPPING\n";
-  }
-  code << etfSegmentIntegral << "\n" << etfShadingDec << "\n";
-  return code.str();
-}
-
-// Fills the ETF arrays from the visible ETFs with non-zero opacity. Returns
-// the number of such ETFs before truncation to MaximumFunctions.
-int PackFunctions(vtkEllipsoidalGaussianTransferFunction* tf, double unitDistance,
-  PackedFunctions& packed)
-{
-  packed = PackedFunctions();
-  packed.UnitDistance = unitDistance;
-  int eligible = 0;
-  for (int i = 0; i < tf->GetNumberOfFunctions(); ++i)
-  {
-    double opacity = tf->GetPeakOpacity(i);
-    if (!tf->GetVisibility(i) || !(opacity > 0.0))
-    {
-      continue; // hidden or transparent ETFs cost nothing
-    }
-    ++eligible;
-    if (packed.Count >= MaximumFunctions)
-    {
-      continue;
-    }
-    double center[2], whitening[4], color[3];
-    tf->GetCenter(i, center);
-    tf->GetWhitening(i, whitening);
-    tf->GetColor(i, color);
-    double tau = -std::log(1.0 - std::min(opacity, 1.0 - 1e-6)) / unitDistance;
-    const int j = packed.Count++;
-    for (int k = 0; k < 2; ++k)
-    {
-      packed.Center[j][k] = static_cast<float>(center[k]);
-    }
-    for (int k = 0; k < 4; ++k)
-    {
-      packed.Whitening[j][k] = static_cast<float>(whitening[k]);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      packed.Color[j][k] = static_cast<float>(std::min(std::max(color[k], 0.0), 1.0));
-    }
-    packed.Tau[j] = static_cast<float>(tau);
-    packed.LogTau[j] = static_cast<float>(std::log(std::max(tau, 1e-30)));
-  }
-  return eligible;
-}
-} // namespace
-
-//------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& impl = *this->Impl;
   vtkEllipsoidalGaussianTransferFunction* tf = impl.TransferFunction;
@@ -302,50 +293,101 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
       vtkWarningMacro("No ETF transfer function set: nothing is drawn.");
       impl.WarnedNoTransferFunction = true;
     }
-    return;
+    return false;
   }
+  if (impl.ObservedSpace != tf->GetFeatureSpace())
+  {
+    impl.Observe(tf); // the set replaced its feature space object
+  }
+  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkWarningMacro(<< "Blend mode " << this->GetBlendMode()
+                    << " is not supported: ETFs are composited front to back "
+                       "(COMPOSITE_BLEND) only; nothing is drawn.");
+    return false;
+  }
+
+  // The input against the set's feature space.
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   int cellFlag = 0;
   vtkDataArray* scalars = input
     ? vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
         this->ArrayName, cellFlag)
     : nullptr;
-  const int neededComponents = this->FeatureMode == TWO_FIELDS ? 2 : 1;
-  if (!scalars || cellFlag != 0 || scalars->GetNumberOfComponents() < neededComponents ||
-    scalars->GetNumberOfTuples() == 0)
+  std::string message;
+  switch (impl.Input.Check(input, scalars, cellFlag, tf->GetFeatureSpace(), vol->GetProperty(),
+    message))
   {
-    if (!impl.WarnedBadInput)
+    case vtkEllipsoidalGaussianVolumeInput::INVALID:
+      vtkErrorMacro(<< "Cannot render: " << message << ".");
+      return false;
+    case vtkEllipsoidalGaussianVolumeInput::EMPTY:
+      vtkWarningMacro(<< "Nothing to render: " << message << ".");
+      return false;
+    default:
+      break;
+  }
+  const bool twoFields = impl.Input.GetTwoFields();
+  const int* components = impl.Input.GetComponents();
+
+  // Block grid and the count of non-finite values: once per input change.
+  if (impl.Blocks.Update(input, scalars, twoFields, components))
+  {
+    impl.FlagsValid = false;
+    ++this->NumberOfInputScans;
+    if (impl.Blocks.GetNumberOfNonFiniteValues() > 0)
     {
-      vtkWarningMacro("The input needs point scalars with at least "
-        << neededComponents << " component(s): nothing is drawn.");
-      impl.WarnedBadInput = true;
+      vtkWarningMacro(<< impl.Blocks.GetNumberOfNonFiniteValues() << " of "
+                      << impl.Blocks.GetNumberOfValues()
+                      << " input values read are NaN or infinite: they are treated as "
+                         "transparent (a sample whose value or gradient reads one is not "
+                         "composited, nor the segments that start or end at it).");
     }
-    return;
   }
 
-  // Shader code: replaced only when the configuration changes.
+  // Shader replacements of this volume, on every render.
+  vtkEllipsoidalGaussianVolumeShader::Configuration configuration;
+  configuration.IntegrationMode = this->IntegrationMode;
+  configuration.TwoFields = twoFields;
+  configuration.Components[0] = components[0];
+  configuration.Components[1] = components[1];
+  configuration.Skipping = this->EmptySpaceSkipping;
+  configuration.MaximumFunctions = MaximumFunctions;
+  configuration.ErfTableSize = ErfTableSize;
+  configuration.ErfTableRange = ErfTableRange;
+  impl.Shader.SetConfiguration(configuration);
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-  const bool skipping = this->EmptySpaceSkipping;
-  std::string declarations =
-    ShadingDeclarations(this->IntegrationMode, this->FeatureMode == TWO_FIELDS, skipping);
-  if (declarations != impl.LastShaderCode)
+  std::string warnings, error;
+  const bool applied = impl.Shader.Apply(shaderProperty, warnings, error);
+  if (!warnings.empty())
   {
-    shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Dec", true);
-    shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Init", true);
-    shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Impl", true);
-    shaderProperty->ClearFragmentShaderReplacement("//VTK::Shading::Exit", true);
-    shaderProperty->ClearFragmentShaderReplacement("//VTK::Termination::Dec", true);
-    shaderProperty->AddFragmentShaderReplacement("//VTK::Shading::Dec", true, declarations, false);
-    shaderProperty->AddFragmentShaderReplacement(
-      "//VTK::Shading::Init", true, std::string(etfShadingInit) + "\n//VTK::Shading::Init\n", false);
-    shaderProperty->AddFragmentShaderReplacement(
-      "//VTK::Shading::Impl", true, std::string(etfShadingImpl), false);
-    // After the loop: the partial segment from the last sample to the exit.
-    shaderProperty->AddFragmentShaderReplacement(
-      "//VTK::Shading::Exit", true, std::string(etfShadingExit), false);
-    shaderProperty->AddFragmentShaderReplacement(
-      "//VTK::Termination::Dec", true, std::string(etfTerminationDec), false);
-    impl.LastShaderCode = declarations;
+    vtkWarningMacro(<< warnings);
+  }
+  if (!applied)
+  {
+    vtkErrorMacro(<< "Cannot render: " << error << ".");
+    return false;
+  }
+
+  // The GL's uniform budget (queried once per window).
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (window && impl.LimitWindow != window)
+  {
+    window->MakeCurrent();
+    int limit = 0;
+    window->GetState()->vtkglGetIntegerv(MaxFragmentUniformComponents, &limit);
+    impl.UniformLimit = limit;
+    impl.LimitWindow = window;
+  }
+  impl.UniformComponents = this->GetNumberOfUniformComponents();
+  if (impl.UniformLimit > 0 && impl.UniformComponents + UniformReserve > impl.UniformLimit)
+  {
+    vtkErrorMacro(<< "Cannot render: this configuration needs " << impl.UniformComponents
+                  << " fragment uniform components plus VTK's own (about " << UniformReserve
+                  << "), the GL offers " << impl.UniformLimit
+                  << " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); turn EmptySpaceSkipping off or "
+                     "use ANALYTIC.");
+    return false;
   }
 
   // ETF uniforms: values only, so edits never rebuild the shader.
@@ -354,90 +396,114 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   {
     unitDistance = 1.0;
   }
-  PackedFunctions packed;
-  int eligible = PackFunctions(tf, unitDistance, packed);
-  if (eligible > MaximumFunctions && !impl.WarnedTooManyFunctions)
+  impl.Functions.Pack(tf, unitDistance);
+  const std::vector<int>& unrepresentable = impl.Functions.GetUnrepresentable();
+  if (!unrepresentable.empty() && impl.WarnedUnrepresentableTime != tf->GetMTime())
   {
-    vtkWarningMacro(<< eligible << " visible ETFs: only the first " << MaximumFunctions
-                    << " are rendered.");
-    impl.WarnedTooManyFunctions = true;
+    vtkWarningMacro(<< "ETF(s) "
+                    << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(unrepresentable)
+                    << " cannot be represented in single precision (a centre or whitening "
+                       "beyond float range, e.g. a covariance near 1e-150 or a centre near "
+                       "1e300) and are not drawn.");
+    impl.WarnedUnrepresentableTime = tf->GetMTime();
   }
-  impl.RenderedFunctions = packed.Count;
-
-  float valueMap[4];
-  TextureToDataMap(scalars, 0, valueMap[0], valueMap[1]);
-  TextureToDataMap(scalars, std::min(1, scalars->GetNumberOfComponents() - 1), valueMap[2],
-    valueMap[3]);
-
-  // Block grid (once per volume) and block flags (when the ETFs change).
-  if (impl.Blocks.Update(input, scalars, this->FeatureMode == TWO_FIELDS))
+  if (!impl.Functions.GetTruncated().empty())
   {
-    impl.FlagsValid = false;
+    vtkErrorMacro(<< impl.Functions.GetNumberOfEligible() << " visible ETFs exceed the limit of "
+                  << MaximumFunctions << ": drawing the first " << MaximumFunctions
+                  << " by index (ETFs "
+                  << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(
+                       impl.Functions.GetIndices())
+                  << "); not drawn: ETFs "
+                  << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(
+                       impl.Functions.GetTruncated())
+                  << ".");
   }
-  if (!impl.FlagsValid || !(packed == impl.LastFlagged))
+
+  // Block flags (when the drawn ETFs change).
+  if (!impl.FlagsValid || impl.Functions != impl.LastFlagged)
   {
-    std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(packed.Count);
-    for (int j = 0; j < packed.Count; ++j)
+    std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(impl.Functions.GetCount());
+    for (int j = 0; j < impl.Functions.GetCount(); ++j)
     {
       auto& g = gaussians[j];
-      g.Center[0] = packed.Center[j][0];
-      g.Center[1] = packed.Center[j][1];
-      std::copy(packed.Whitening[j], packed.Whitening[j] + 4, g.Whitening);
-      g.Tau = packed.Tau[j];
+      impl.Functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
     }
-    int counts[3];
-    impl.Blocks.GetBlockCounts(counts);
+    const int* counts = impl.Blocks.GetBlockCounts();
     impl.Blocks.ComputeActiveFlags(
       gaussians, SkippingOpticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
-    impl.LastFlagged = packed;
+    impl.LastFlagged = impl.Functions;
     impl.FlagsValid = true;
     ++this->NumberOfBlockUpdates;
   }
 
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
-  uniforms->SetUniformi("etf_count", packed.Count);
-  uniforms->SetUniform2fv("etf_center", MaximumFunctions, packed.Center);
-  uniforms->SetUniform4fv("etf_whitening", MaximumFunctions, packed.Whitening);
-  uniforms->SetUniform1fv("etf_tau", MaximumFunctions, packed.Tau);
-  uniforms->SetUniform1fv("etf_logTau", MaximumFunctions, packed.LogTau);
-  uniforms->SetUniform3fv("etf_color", MaximumFunctions, packed.Color);
-  uniforms->SetUniform4f("etf_valueMap", valueMap);
-  // Every custom uniform is declared in the shader, so the erf table (1024
-  // floats; GL guarantees only 1024 fragment uniform components) and the
+  uniforms->SetUniformi("etf_count", impl.Functions.GetCount());
+  uniforms->SetUniform4fv("etf_functions", 3 * MaximumFunctions, impl.Functions.GetData());
+  uniforms->SetUniformf(
+    "etf_texelCorrection", vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(scalars->GetDataType()));
+  // Every custom uniform is declared in the shader, so the erf table and the
   // block flags are held only by the variants that read them. They come and
   // go with a mode switch, which rebuilds the shader anyway.
-  const bool needsErfTable = this->IntegrationMode == NUMERICAL;
-  if (needsErfTable)
+  if (this->IntegrationMode == NUMERICAL)
   {
-    uniforms->SetUniform1fv("etf_erfTable", ErfTableSize, impl.ErfTable.data());
+    uniforms->SetUniform4fv("etf_erfTable", ErfTableSize / 4,
+      reinterpret_cast<const float(*)[4]>(impl.ErfTable.data()));
   }
-  else if (impl.HasErfTable)
+  else
   {
-    uniforms->RemoveUniform("etf_erfTable");
+    RemoveUniforms(uniforms, { "etf_erfTable" });
   }
-  impl.HasErfTable = needsErfTable;
-  if (skipping)
+  if (this->EmptySpaceSkipping)
   {
     const std::vector<int>& words = impl.Blocks.GetActiveWords();
     uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
-    int counts[3];
-    impl.Blocks.GetBlockCounts(counts);
-    float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
+    const int* counts = impl.Blocks.GetBlockCounts();
+    const float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
       static_cast<float>(counts[2]) };
     uniforms->SetUniform3f("etf_blockCount", blockCount);
     uniforms->SetUniformf("etf_blockSize", static_cast<float>(impl.Blocks.GetBlockSize()));
   }
-  else if (impl.HasBlockUniforms)
+  else
   {
-    for (const char* name : { "etf_blockWords", "etf_blockCount", "etf_blockSize" })
-    {
-      uniforms->RemoveUniform(name);
-    }
+    RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
   }
-  impl.HasBlockUniforms = skipping;
 
+  // VTK 9.1 keeps one shader program per mapper, built for the shader
+  // property it last saw: when this render draws another volume, rebuild (the
+  // window's shader cache returns the compiled program when the code is the same).
+  if (impl.LastProperty != shaderProperty)
+  {
+    impl.LastProperty = shaderProperty;
+    impl.ShaderRebuildTime.Modified();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& impl = *this->Impl;
+  if (!this->PrepareRender(ren, vol))
+  {
+    return;
+  }
   impl.SawUpdateShaderEvent = false;
-  this->Superclass::GPURender(ren, vol);
+  {
+    // The superclass compares GetMTime() with its shader build time: while it
+    // renders, report the shader configuration only (see the class description).
+    struct ConfigurationScope
+    {
+      bool& Flag;
+      explicit ConfigurationScope(bool& flag)
+        : Flag(flag)
+      {
+        this->Flag = true;
+      }
+      ~ConfigurationScope() { this->Flag = false; }
+    } scope(impl.ReportShaderConfiguration);
+    this->Superclass::GPURender(ren, vol);
+  }
   ++this->NumberOfRenders;
 
   // Without UpdateShaderEvent the superclass went through BuildShader.
@@ -445,14 +511,29 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   {
     ++this->NumberOfShaderBuilds;
   }
-  if (!this->AssembledInputs.empty())
+  this->CountUploads();
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::CountUploads()
+{
+  // VTK 9.1 signals no volume upload publicly. AssembledInputs is the
+  // superclass's protected record of its inputs (a subclass may read it), and
+  // vtkVolumeTexture (an installed header) stamps UploadTime at each upload;
+  // a new texture (the superclass makes one when the volume changes) is an
+  // upload too. Used for the counter only, never for rendering.
+  if (this->AssembledInputs.empty())
   {
-    vtkVolumeTexture* texture = this->AssembledInputs.begin()->second.Texture;
-    if (texture && texture->UploadTime.GetMTime() != impl.LastUploadTime)
-    {
-      impl.LastUploadTime = texture->UploadTime.GetMTime();
-      ++this->NumberOfVolumeUploads;
-    }
+    return;
+  }
+  vtkVolumeTexture* texture = this->AssembledInputs.begin()->second.Texture;
+  if (texture &&
+    (texture != this->Impl->LastTexture ||
+      texture->UploadTime.GetMTime() != this->Impl->LastUploadTime))
+  {
+    this->Impl->LastTexture = texture;
+    this->Impl->LastUploadTime = texture->UploadTime.GetMTime();
+    ++this->NumberOfVolumeUploads;
   }
 }
 
@@ -460,23 +541,23 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
 void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "TransferFunction: " << this->Impl->TransferFunction.GetPointer() << "\n";
+  Internals& impl = *this->Impl;
+  os << indent << "TransferFunction: " << impl.TransferFunction.GetPointer() << "\n";
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
-  os << indent << "FeatureMode: "
-     << (this->FeatureMode == TWO_FIELDS ? "TwoFields" : "ValueGradientMagnitude") << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "MaximumNumberOfFunctions: " << MaximumFunctions << "\n";
-  os << indent << "RenderedFunctions: " << this->Impl->RenderedFunctions << "\n";
-  int counts[3];
-  this->Impl->Blocks.GetBlockCounts(counts);
-  os << indent << "BlockSize: " << this->Impl->Blocks.GetBlockSize() << "\n";
+  os << indent << "RenderedFunctions: " << impl.Functions.GetCount() << " of "
+     << impl.Functions.GetNumberOfEligible() << " eligible\n";
+  const int* counts = impl.Blocks.GetBlockCounts();
+  os << indent << "BlockSize: " << impl.Blocks.GetBlockSize() << "\n";
   os << indent << "BlockCounts: " << counts[0] << " " << counts[1] << " " << counts[2] << "\n";
-  os << indent << "ActiveBlocks: " << this->Impl->Blocks.GetNumberOfActiveBlocks() << "\n";
+  os << indent << "ActiveBlocks: " << impl.Blocks.GetNumberOfActiveBlocks() << "\n";
+  os << indent << "NonFiniteValues: " << impl.Blocks.GetNumberOfNonFiniteValues() << "\n";
+  os << indent << "UniformComponents: " << impl.UniformComponents << " (GL limit "
+     << impl.UniformLimit << ")\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
   os << indent << "NumberOfVolumeUploads: " << this->NumberOfVolumeUploads << "\n";
   os << indent << "NumberOfBlockUpdates: " << this->NumberOfBlockUpdates << "\n";
   os << indent << "NumberOfRenders: " << this->NumberOfRenders << "\n";
-  os << indent << "WarnedNoTransferFunction: " << this->Impl->WarnedNoTransferFunction << "\n";
-  os << indent << "WarnedTooManyFunctions: " << this->Impl->WarnedTooManyFunctions << "\n";
-  os << indent << "WarnedBadInput: " << this->Impl->WarnedBadInput << "\n";
+  os << indent << "NumberOfInputScans: " << this->NumberOfInputScans << "\n";
 }

@@ -3,18 +3,63 @@
  * @brief   GPU ray casting of ellipsoidal Gaussian transfer functions (ETFs)
  *
  * A vtkOpenGLGPUVolumeRayCastMapper whose classification and compositing are
- * replaced (through the volume's vtkShaderProperty) by the ETF model of
- * Documentation/renderer.md: features are (value, gradient magnitude in world
- * units) or, in TWO_FIELDS mode, the two components of the input; every ray
- * segment between consecutive samples is pre-integrated analytically (erf in
- * GLSL), with an erf table (NUMERICAL) or point sampled (POINT_SAMPLED).
+ * replaced (through the rendered volume's vtkShaderProperty) by the ETF model
+ * of Documentation/renderer.md: every ray segment between consecutive samples
+ * is pre-integrated analytically (erf in GLSL), with an erf table (NUMERICAL)
+ * or point sampled (POINT_SAMPLED). Only COMPOSITE_BLEND is drawn: another
+ * blend mode gives a warning on every render and draws nothing.
  *
- * The ETFs travel as fixed-size uniform arrays (at most
- * GetMaximumNumberOfFunctions() visible ETFs with non-zero opacity): an edit
- * of the transfer function changes uniforms only, no shader rebuild and no
- * volume upload (see GetNumberOfShaderBuilds(), GetNumberOfVolumeUploads()).
- * Changing IntegrationMode, FeatureMode or EmptySpaceSkipping rebuilds the
- * shader once (they are compile-time switches of the ray loop).
+ * Feature space. The features are those of the ETF set's vtkETFFeatureSpace
+ * (there is no feature mode on the mapper): VALUE_GRADIENT_MAGNITUDE reads one
+ * component of the rendered scalars and its gradient magnitude in world
+ * units; TWO_FIELDS reads two components of the rendered scalars (the array
+ * the superclass uploads, see SetScalarMode / SelectScalarArray). A feature
+ * space the input cannot supply (an array it does not have or that is not the
+ * rendered one, two different arrays, a missing component, the magnitude
+ * component -1) is an error on every render that has it, and nothing is drawn.
+ *
+ * ETFs. The visible ETFs with a peak opacity above 0 travel as one uniform
+ * array of GetMaximumNumberOfFunctions() = 64 entries (the most the mixture fit
+ * produces). When more are visible, the first 64 by index are drawn and every
+ * such render gives an error naming the ETFs drawn and the ones left out. An
+ * ETF that single precision cannot represent (centre or whitening overflow a
+ * float: a covariance of 1e-150, a centre at 1e300) is not drawn, with a
+ * warning naming it, once per edit of the set. An edit of the set changes
+ * uniforms only: no shader rebuild and no volume upload (see
+ * GetNumberOfShaderBuilds(), GetNumberOfVolumeUploads()). Changing
+ * IntegrationMode, EmptySpaceSkipping, the feature mode or the components read
+ * rebuilds the shader once (compile-time switches of the ray loop).
+ *
+ * MTime. GetMTime() includes the transfer function's MTime, which includes
+ * its feature space's: an edit of the set makes the mapper newer, and the
+ * mapper fires ModifiedEvent for every ModifiedEvent of the set or of its
+ * feature space, so an interactor, a view or any MTime-driven cache sees the
+ * edit. The superclass rebuilds its shader whenever GetMTime() is newer than
+ * its last build (vtkOpenGLGPUVolumeRayCastMapper's ShaderRebuildNeeded), so
+ * while it renders (inside Superclass::GPURender) GetMTime() reports only the
+ * mapper's shader configuration: Superclass::GetMTime(), which every setter
+ * of this class and of the superclass bumps, but not the transfer function.
+ *
+ * Shader replacements. On every render the mapper checks the replacements of
+ * the volume being rendered (so a mapper shared by several volumes renders
+ * all of them, and a property whose replacements were cleared gets them back).
+ * It owns //VTK::Shading::Dec, ::Init, ::Impl, ::Exit and
+ * //VTK::Termination::Dec (replaceFirst = true): a replacement of one of them
+ * by the user is overwritten at the next render with a warning (the mapper
+ * wins: the ETF model cannot run without them), and a replaceFirst = false
+ * replacement of one of them is reported as having no effect. Replacements of
+ * every other tag are left to VTK and apply as usual. VTK 9.1 keeps one
+ * shader program and one volume texture per mapper: when consecutive renders
+ * draw different volumes the mapper makes the superclass rebuild its shader
+ * (the compiled program comes from the window's shader cache) and the
+ * superclass uploads the volume again; use one mapper per volume where frame
+ * time matters.
+ *
+ * Input. Non-finite voxels (NaN, Inf) are transparent: a sample whose value or
+ * gradient reads one is not composited, nor the segments that start or end at
+ * it; the first render after each change of the input gives one warning with
+ * their number. A volume with fewer than two voxels along an axis gives a
+ * warning on every render and draws nothing.
  *
  * Opacity follows vtkVolumeProperty::GetScalarOpacityUnitDistance() of the
  * rendered volume; the volume property's colour and opacity functions and its
@@ -24,8 +69,9 @@
 #ifndef vtkEllipsoidalGaussianVolumeMapper_h
 #define vtkEllipsoidalGaussianVolumeMapper_h
 
-#include "vtketfRenderingVolumeModule.h" // For export macro
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkWrappingHints.h"              // For VTK_SIZEHINT
+#include "vtketfRenderingVolumeModule.h"   // For export macro
 
 #include <memory> // For std::unique_ptr
 
@@ -35,8 +81,10 @@ class VTKETFRENDERINGVOLUME_EXPORT vtkEllipsoidalGaussianVolumeMapper
   : public vtkOpenGLGPUVolumeRayCastMapper
 {
 public:
+  /** Construct a mapper with no transfer function, ANALYTIC, skipping on. */
   static vtkEllipsoidalGaussianVolumeMapper* New();
   vtkTypeMacro(vtkEllipsoidalGaussianVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  /** Print the configuration, the counters and the last render's state. */
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum IntegrationModes
@@ -46,88 +94,99 @@ public:
     POINT_SAMPLED = 2
   };
 
-  enum FeatureModes
-  {
-    VALUE_GRADIENT_MAGNITUDE = 0,
-    TWO_FIELDS = 1
-  };
-
-  ///@{
   /**
-   * The ETF set rendered. Edits of the set are picked up at the next render
-   * (its MTime is compared); they change uniforms only. Initial value: none
-   * (nothing is drawn and a warning is given once).
+   * The ETF set rendered, observed: its edits and its feature space's bump
+   * GetMTime() and fire ModifiedEvent on the mapper; they change uniforms
+   * only. Initial value: none (nothing is drawn and a warning is given once).
    */
   void SetTransferFunction(vtkEllipsoidalGaussianTransferFunction* transferFunction);
+  /** The ETF set rendered (null when none was set). */
   vtkEllipsoidalGaussianTransferFunction* GetTransferFunction();
-  ///@}
 
-  ///@{
   /**
    * How a ray segment is integrated. ANALYTIC (initial value): exact segment
-   * integral with erf by Abramowitz-Stegun 7.1.26 in float; NUMERICAL: the
-   * same segment formula with erf from a 1024-entry table over [-4, 4]
-   * (linear interpolation); POINT_SAMPLED: the ETF sum at each sample.
-   * A change rebuilds the shader once.
+   * integral with erf (Numerical Recipes' erfc, float); NUMERICAL: the same
+   * segment formula with erf from a 1024-entry table over [-4, 4] (linear
+   * interpolation); POINT_SAMPLED: the ETF sum at each sample. A change
+   * rebuilds the shader once.
    */
   vtkSetClampMacro(IntegrationMode, int, ANALYTIC, POINT_SAMPLED);
+  /** The integration mode: ANALYTIC, NUMERICAL or POINT_SAMPLED. */
   vtkGetMacro(IntegrationMode, int);
+  /** Integrate each segment exactly (erf). */
   void SetIntegrationModeToAnalytic() { this->SetIntegrationMode(ANALYTIC); }
+  /** Integrate each segment with a tabulated erf. */
   void SetIntegrationModeToNumerical() { this->SetIntegrationMode(NUMERICAL); }
+  /** Sample the ETFs at each ray sample (post-classification). */
   void SetIntegrationModeToPointSampled() { this->SetIntegrationMode(POINT_SAMPLED); }
+  /** "Analytic", "Numerical" or "PointSampled". */
   const char* GetIntegrationModeAsString();
-  ///@}
 
-  ///@{
-  /**
-   * The feature space: VALUE_GRADIENT_MAGNITUDE (initial value; component 0
-   * and its gradient magnitude in world units) or TWO_FIELDS (components 0 and
-   * 1 of a two-component input, no gradient fetches). Rebuilds the shader.
-   */
-  vtkSetClampMacro(FeatureMode, int, VALUE_GRADIENT_MAGNITUDE, TWO_FIELDS);
-  vtkGetMacro(FeatureMode, int);
-  void SetFeatureModeToValueGradientMagnitude() { this->SetFeatureMode(VALUE_GRADIENT_MAGNITUDE); }
-  void SetFeatureModeToTwoFields() { this->SetFeatureMode(TWO_FIELDS); }
-  ///@}
-
-  ///@{
   /**
    * Empty-space skipping over blocks of voxels whose feature bounding box no
    * visible ETF can reach (initial value: on). The optical depth skipped along
    * any ray is below GetSkippingOpticalDepthBound(). Rebuilds the shader.
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
+  /** Whether empty-space skipping is on. */
   vtkGetMacro(EmptySpaceSkipping, bool);
+  /** Turn empty-space skipping on or off. */
   vtkBooleanMacro(EmptySpaceSkipping, bool);
-  ///@}
 
-  /** The most ETFs sent to the shader (the uniform arrays' size): 16. */
+  /** The most ETFs drawn (the uniform array's size): 64. */
   static int GetMaximumNumberOfFunctions();
 
-  /** Total optical depth that empty-space skipping may drop along one ray. */
+  /** Total optical depth that empty-space skipping may drop along one ray: 1/256. */
   static double GetSkippingOpticalDepthBound();
 
-  ///@{
   /**
-   * Counters for tests: shader builds (renders in which the superclass built
-   * its shader program, i.e. no UpdateShaderEvent came with a cached program),
-   * volume uploads (the volume texture's upload time changed), block flag
-   * updates (the CPU recomputed the active blocks) and renders.
+   * The mapper's MTime, including the transfer function's (and its feature
+   * space's); while the superclass renders, only the shader configuration
+   * (see the class description).
+   */
+  vtkMTimeType GetMTime() override;
+
+  /**
+   * Renders in which the superclass built its shader program (no
+   * UpdateShaderEvent came with a cached program). For tests.
    */
   vtkGetMacro(NumberOfShaderBuilds, int);
+  /** Changes of the volume texture's upload time (volume uploads). For tests. */
   vtkGetMacro(NumberOfVolumeUploads, int);
+  /** Recomputations of the active-block flags on the CPU. For tests. */
   vtkGetMacro(NumberOfBlockUpdates, int);
+  /** Renders that reached the superclass (something was drawn). For tests. */
   vtkGetMacro(NumberOfRenders, int);
-  ///@}
+  /**
+   * Passes over the input's values (the block feature boxes and the count of
+   * non-finite values): one per change of the input or its scalars. For tests.
+   */
+  vtkGetMacro(NumberOfInputScans, int);
 
-  ///@{
-  /** The block grid of the last render: block edge in voxels, block counts, active blocks. */
+  /** The block edge in voxels of the last render's block grid. */
   int GetBlockSize();
+  /** The number of blocks along each axis of the last render's block grid. */
+  int* GetBlockCounts() VTK_SIZEHINT(3);
+  /** The number of blocks along each axis, copied into counts. */
   void GetBlockCounts(int counts[3]);
+  /** Blocks some drawn ETF may reach (the rest are skipped), at the last render. */
   int GetNumberOfActiveBlocks();
-  /** ETFs sent to the shader at the last render (visible, opacity > 0, at most 16). */
+  /** ETFs sent to the shader at the last render (visible, opacity > 0, at most 64). */
   int GetNumberOfRenderedFunctions();
-  ///@}
+  /** The transfer function index of the i-th ETF sent at the last render. */
+  int GetRenderedFunctionIndex(int i) VTK_EXPECTS(0 <= i && i < GetNumberOfRenderedFunctions());
+  /** NaN or infinite values among the components read, at the last input scan. */
+  vtkIdType GetNumberOfNonFiniteValues();
+  /**
+   * Fragment uniform components the mapper's own uniforms take in the current
+   * configuration: 770 for the ETFs, 1024 more for the NUMERICAL erf table,
+   * 1028 more with skipping. When they and a reserve of 512 for VTK's own
+   * uniforms exceed GetMaximumFragmentUniformComponents(), every render gives
+   * an error and draws nothing.
+   */
+  int GetNumberOfUniformComponents();
+  /** GL_MAX_FRAGMENT_UNIFORM_COMPONENTS at the last render (0 before). */
+  int GetMaximumFragmentUniformComponents();
 
 protected:
   vtkEllipsoidalGaussianVolumeMapper();
@@ -136,16 +195,20 @@ protected:
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
   int IntegrationMode = ANALYTIC;
-  int FeatureMode = VALUE_GRADIENT_MAGNITUDE;
   bool EmptySpaceSkipping = true;
   int NumberOfShaderBuilds = 0;
   int NumberOfVolumeUploads = 0;
   int NumberOfBlockUpdates = 0;
   int NumberOfRenders = 0;
+  int NumberOfInputScans = 0;
 
 private:
   vtkEllipsoidalGaussianVolumeMapper(const vtkEllipsoidalGaussianVolumeMapper&) = delete;
   void operator=(const vtkEllipsoidalGaussianVolumeMapper&) = delete;
+
+  // False when the render must stop (messages given); prepares uniforms and blocks.
+  bool PrepareRender(vtkRenderer* ren, vtkVolume* vol);
+  void CountUploads();
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

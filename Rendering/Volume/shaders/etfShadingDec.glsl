@@ -1,11 +1,13 @@
 // Classification and compositing with ellipsoidal Gaussian transfer functions.
 // Prepended by the mapper: ETF_MODE (0 analytic, 1 numerical table, 2 point
-// sampled), ETF_TWO_FIELDS (features = components 0 and 1 instead of value and
-// gradient magnitude), ETF_SKIPPING (empty-space skipping over a block grid),
-// ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
+// sampled), ETF_TWO_FIELDS (features = two components instead of value and
+// gradient magnitude), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the texture
+// components of the two axes), ETF_SKIPPING (empty-space skipping over a block
+// grid), ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
 // functions of etfSegmentIntegral.glsl. The uniforms etf_* are the mapper's
-// custom uniforms (VTK declares them with the other custom uniforms): changing them
-// needs no shader rebuild.
+// custom uniforms (VTK declares them with the other custom uniforms): changing
+// them needs no shader rebuild. ETF j is etf_functions[3j .. 3j+2]:
+// (centre.xy, tau, log tau), the whitening W row-major, (colour.rgb, 0).
 
 vec3 etf_textureSize;    // texels per axis
 vec3 etf_voxelStep;      // one voxel in texture coordinates
@@ -36,21 +38,46 @@ float etf_stepsToBoxExit(vec3 p)
   return steps;
 }
 
-// Texture value to data units (the texture keeps GL's normalisation).
-float etf_fetchComponent0(vec3 p)
+// Texel to data units with VTK's own uniforms: in_volume_scale/bias map a
+// texel to [0, 1] over in_scalarsRange, the finite range VTK computed. VTK's
+// normalisation takes an n-bit integer texel as v / 2^n where GL's unorm
+// (snorm) formats store v / (2^n - 1) (v / (2^(n-1) - 1)): etf_texelCorrection
+// is that ratio, (2^n - 1) / 2^n, and 1 for float textures (float data, and the
+// types VTK converts to float itself). A constant component (VTK gives it a
+// 1e-6 wide range) is its value; non-finite texels stay non-finite.
+float etf_toData(float texel, int c)
 {
-  return texture3D(in_volume[0], p).r * etf_valueMap.x + etf_valueMap.y;
+  vec2 range = in_scalarsRange[c];
+  float s = texel * in_volume_scale[0][c] + in_volume_bias[0][c];
+  float constant = (isnan(texel) || isinf(texel)) ? texel : range.x;
+  return range.y > range.x ? mix(range.x, range.y, s) * etf_texelCorrection : constant;
+}
+
+// Data units per texel unit of component c (0 for a constant component).
+float etf_dataPerTexel(int c)
+{
+  vec2 range = in_scalarsRange[c];
+  return in_volume_scale[0][c] * (range.y - range.x) * etf_texelCorrection;
+}
+
+// False for features read from a non-finite voxel (NaN or Inf anywhere in the
+// value's or the gradient's texel footprint): such a sample is transparent.
+bool etf_isFinite(vec2 f)
+{
+  return !(any(isnan(f)) || any(isinf(f)));
 }
 
 // Feature vector at p (texture coordinates): (value, |gradient|) with the
 // gradient by central differences one voxel away along each axis, positions
 // clamped to the voxel-centre box, divided by 2 spacing (world units);
-// or (component 0, component 1) in two-field mode, with no gradient fetch.
+// or (component ETF_COMPONENT_0, component ETF_COMPONENT_1) in two-field mode,
+// with no gradient fetch.
 vec2 etf_features(vec3 p)
 {
 #ifdef ETF_TWO_FIELDS
-  vec2 t = texture3D(in_volume[0], p).rg;
-  return vec2(t.x * etf_valueMap.x + etf_valueMap.y, t.y * etf_valueMap.z + etf_valueMap.w);
+  vec4 t = texture3D(in_volume[0], p);
+  return vec2(etf_toData(t[ETF_COMPONENT_0], ETF_COMPONENT_0),
+    etf_toData(t[ETF_COMPONENT_1], ETF_COMPONENT_1));
 #else
   vec3 lo = in_texMin[0];
   vec3 hi = in_texMax[0];
@@ -58,26 +85,33 @@ vec2 etf_features(vec3 p)
   vec3 ey = vec3(0.0, etf_voxelStep.y, 0.0);
   vec3 ez = vec3(0.0, 0.0, etf_voxelStep.z);
   vec3 difference;
-  difference.x = texture3D(in_volume[0], clamp(p + ex, lo, hi)).r -
-    texture3D(in_volume[0], clamp(p - ex, lo, hi)).r;
-  difference.y = texture3D(in_volume[0], clamp(p + ey, lo, hi)).r -
-    texture3D(in_volume[0], clamp(p - ey, lo, hi)).r;
-  difference.z = texture3D(in_volume[0], clamp(p + ez, lo, hi)).r -
-    texture3D(in_volume[0], clamp(p - ez, lo, hi)).r;
-  vec3 gradient = difference * etf_valueMap.x / (2.0 * in_cellSpacing[0]);
-  return vec2(etf_fetchComponent0(p), length(gradient));
+  difference.x = texture3D(in_volume[0], clamp(p + ex, lo, hi))[ETF_COMPONENT_0] -
+    texture3D(in_volume[0], clamp(p - ex, lo, hi))[ETF_COMPONENT_0];
+  difference.y = texture3D(in_volume[0], clamp(p + ey, lo, hi))[ETF_COMPONENT_0] -
+    texture3D(in_volume[0], clamp(p - ey, lo, hi))[ETF_COMPONENT_0];
+  difference.z = texture3D(in_volume[0], clamp(p + ez, lo, hi))[ETF_COMPONENT_0] -
+    texture3D(in_volume[0], clamp(p - ez, lo, hi))[ETF_COMPONENT_0];
+  vec3 gradient = difference * etf_dataPerTexel(ETF_COMPONENT_0) / (2.0 * in_cellSpacing[0]);
+  float value = etf_toData(texture3D(in_volume[0], p)[ETF_COMPONENT_0], ETF_COMPONENT_0);
+  return vec2(value, length(gradient));
 #endif
 }
 
 // Whitened coordinates z = W (x - mu), W row-major in a vec4.
 vec2 etf_whiten(int j, vec2 x)
 {
-  vec2 dx = x - etf_center[j];
-  vec4 w = etf_whitening[j];
+  vec2 dx = x - etf_functions[3 * j].xy;
+  vec4 w = etf_functions[3 * j + 1];
   return vec2(w.x * dx.x + w.y * dx.y, w.z * dx.x + w.w * dx.y);
 }
 
 #if ETF_MODE == 1
+// Entry i of the table, packed four to a vec4 (tight in every GL's uniform storage).
+float etf_erfTableAt(int i)
+{
+  return etf_erfTable[i / 4][i - 4 * (i / 4)];
+}
+
 // erf from a table of ETF_ERF_TABLE_SIZE samples over
 // [-ETF_ERF_TABLE_RANGE, ETF_ERF_TABLE_RANGE], linear interpolation, clamped.
 float etf_erfTableLookup(float x)
@@ -86,7 +120,7 @@ float etf_erfTableLookup(float x)
   float f = clamp((x + ETF_ERF_TABLE_RANGE) / (2.0 * ETF_ERF_TABLE_RANGE) * last, 0.0, last);
   int i = int(min(floor(f), last - 1.0));
   float w = f - float(i);
-  return mix(etf_erfTable[i], etf_erfTable[i + 1], w);
+  return mix(etf_erfTableAt(i), etf_erfTableAt(i + 1), w);
 }
 
 float etf_unitSegmentIntegralTable(vec2 a, vec2 b)
@@ -137,9 +171,9 @@ void etf_compositeSample(vec2 x)
       break;
     }
     vec2 z = etf_whiten(j, x);
-    float r = etf_tau[j] * etf_segmentLength * exp(-0.5 * dot(z, z));
+    float r = etf_functions[3 * j].z * etf_segmentLength * exp(-0.5 * dot(z, z));
     depth += r;
-    weighted += r * etf_color[j];
+    weighted += r * etf_functions[3 * j + 2].rgb;
   }
   etf_composite(depth, weighted);
 }
@@ -160,7 +194,7 @@ void etf_compositeSegment(vec2 f, vec2 b)
     vec2 za = etf_whiten(j, f);
     vec2 zb = etf_whiten(j, b);
     float closest = etf_closestApproachSquared(za.x, za.y, zb.x, zb.y);
-    if (0.5 * closest > etf_logTau[j] + etf_logSegmentLength + 16.6355)
+    if (0.5 * closest > etf_functions[3 * j].w + etf_logSegmentLength + 16.6355)
     {
       continue;
     }
@@ -169,9 +203,9 @@ void etf_compositeSegment(vec2 f, vec2 b)
 #else
     float unitIntegral = etf_unitSegmentIntegralAnalytic(za.x, za.y, zb.x, zb.y);
 #endif
-    float r = etf_tau[j] * etf_segmentLength * unitIntegral;
+    float r = etf_functions[3 * j].z * etf_segmentLength * unitIntegral;
     depth += r;
-    weighted += r * etf_color[j];
+    weighted += r * etf_functions[3 * j + 2].rgb;
   }
   etf_composite(depth, weighted);
 }

@@ -14,14 +14,18 @@
       float etf_fullLength = etf_segmentLength;
       etf_segmentLength = etf_fraction * etf_fullLength;
       etf_logSegmentLength = log(max(etf_segmentLength, 1e-30));
+      vec2 etf_exitFeature = etf_features(etf_exit);
 #if ETF_MODE == 2
       // Right-endpoint rule, as for every other sample: the tail's weight at
       // its far end.
-      etf_compositeSample(etf_features(etf_exit));
-#else
-      if (etf_hasPrevious)
+      if (etf_isFinite(etf_exitFeature))
       {
-        etf_compositeSegment(etf_previousFeature, etf_features(etf_exit));
+        etf_compositeSample(etf_exitFeature);
+      }
+#else
+      if (etf_hasPrevious && etf_isFinite(etf_exitFeature))
+      {
+        etf_compositeSegment(etf_previousFeature, etf_exitFeature);
       }
 #endif
       etf_segmentLength = etf_fullLength;

@@ -1,17 +1,23 @@
     // One ray sample: classify the segment from the previous sample to this
     // one (or this sample alone when point sampled) and composite front to back.
+    // A sample that reads a non-finite voxel is transparent: neither it nor a
+    // segment that starts or ends at it is composited.
     if (!g_skip)
     {
-#if ETF_MODE == 2
-      etf_compositeSample(etf_features(g_dataPos));
-#else
       vec2 etf_feature = etf_features(g_dataPos);
-      if (etf_hasPrevious)
+      bool etf_valid = etf_isFinite(etf_feature);
+#if ETF_MODE == 2
+      if (etf_valid)
+      {
+        etf_compositeSample(etf_feature);
+      }
+#else
+      if (etf_hasPrevious && etf_valid)
       {
         etf_compositeSegment(etf_previousFeature, etf_feature);
       }
       etf_previousFeature = etf_feature;
-      etf_hasPrevious = true;
+      etf_hasPrevious = etf_valid;
 #endif
 #ifdef ETF_SKIPPING
       // The block flag is read only when the sample enters a new block (a

@@ -7,7 +7,7 @@
   // at the entry point itself, so that segments cover the ray from the entry
   // (as point sampling's D-weighted samples do) instead of losing one step.
   etf_previousFeature = etf_features(clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]));
-  etf_hasPrevious = true;
+  etf_hasPrevious = etf_isFinite(etf_previousFeature);
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;
 #endif

@@ -3,153 +3,27 @@
 // hidden ETFs vanish, analytic vs point-sampled at a fine step, edits change
 // the image without shader builds or volume uploads, skipping on == off, and
 // no NaN / alpha out of [0,1]. Run under xvfb-run.
-#include "vtkEllipsoidalGaussianTransferFunction.h"
-#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "etfMapperTestScene.h"
 #include "etfMessageObserver.h"
+#include "etfTestUtilities.h"
 
-#include "vtkCamera.h"
-#include "vtkFloatArray.h"
+#include "vtkETFFeatureSpace.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace
 {
-constexpr int Size = 200;
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
-  if (!ok)
-  {
-    ++Failures;
-  }
-}
-
-// A 32^3 uint8 volume filled by f(i, j, k).
-vtkSmartPointer<vtkImageData> MakeVolume(const std::function<int(int, int, int)>& f)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(32, 32, 32);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int k = 0; k < 32; ++k)
-    for (int j = 0; j < 32; ++j)
-      for (int i = 0; i < 32; ++i)
-        *p++ = static_cast<unsigned char>(f(i, j, k));
-  return image;
-}
-
-// One window (one X connection) for every scene: opening many connections in
-// a row was seen to fail intermittently on a loaded Xvfb.
-vtkRenderWindow* SharedWindow()
-{
-  static vtkSmartPointer<vtkRenderWindow> window;
-  if (!window)
-  {
-    window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetSize(Size, Size);
-    window->SetMultiSamples(0);
-  }
-  return window;
-}
-
-struct Scene
-{
-  vtkRenderWindow* Window = SharedWindow();
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
-  vtkNew<vtkEllipsoidalGaussianTransferFunction> Functions;
-
-  Scene(vtkImageData* image, double sampleDistance)
-  {
-    this->Window->AddRenderer(this->Renderer);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Mapper->SetInputData(image);
-    this->Mapper->SetTransferFunction(this->Functions);
-    this->Mapper->SetAutoAdjustSampleDistances(0);
-    this->Mapper->SetSampleDistance(sampleDistance);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Property->SetScalarOpacityUnitDistance(1.0);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetFocalPoint(15.5, 15.5, 15.5);
-    camera->SetPosition(15.5, 15.5, 100.0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetParallelScale(18.0);
-    this->Renderer->ResetCameraClippingRange();
-  }
-
-  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
-
-  // Renders and returns RGBA floats, bottom row first.
-  std::vector<float> Render()
-  {
-    this->Window->Render();
-    vtkNew<vtkFloatArray> pixels;
-    this->Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 0, pixels);
-    std::vector<float> rgba(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * Size * Size);
-    return rgba;
-  }
-};
-
-// World point (x, y) in the view plane to a pixel index (parallel camera above).
-int PixelAt(double x, double y)
-{
-  const double scale = Size / (2.0 * 18.0);
-  int px = static_cast<int>(std::floor(Size / 2.0 + (x - 15.5) * scale));
-  int py = static_cast<int>(std::floor(Size / 2.0 + (y - 15.5) * scale));
-  return py * Size + px;
-}
-
-double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
-{
-  double m = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    m = std::max(m, std::fabs(static_cast<double>(a[i]) - b[i]));
-  }
-  return m;
-}
-
-bool AllFinite(const std::vector<float>& rgba)
-{
-  for (size_t i = 0; i < rgba.size(); i += 4)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      if (!std::isfinite(rgba[i + c]) || rgba[i + c] < 0.0f || rgba[i + c] > 1.0f)
-      {
-        return false;
-      }
-    }
-    if (rgba[i] > rgba[i + 3] + 1e-3f || rgba[i + 1] > rgba[i + 3] + 1e-3f ||
-      rgba[i + 2] > rgba[i + 3] + 1e-3f)
-    {
-      return false; // premultiplied colour never exceeds alpha
-    }
-  }
-  return true;
-}
+using etf_test::AllFinite;
+using etf_test::MaxDifference;
+using etf_test::PixelAt;
+using etf_test::Scene;
 
 const char* ModeName(int mode)
 {
@@ -160,7 +34,7 @@ const char* ModeName(int mode)
 // opacity is 1 - exp(-tau L g) with g = exp(-z^2/2) the ETF at (200, 0).
 void TestUniformSlab()
 {
-  auto image = MakeVolume([](int, int, int) { return 200; });
+  auto image = etf_test::MakeVolume([](int, int, int) { return 200; });
   Scene scene(image, 0.5);
   const double center[2] = { 196.0, 0.0 };
   const double covariance[3] = { 16.0, 0.0, 16.0 }; // sigma 4: z = 1
@@ -179,57 +53,44 @@ void TestUniformSlab()
     const double alphaHigh = 1.0 - std::exp(-tau * g * lengthHigh);
     scene.Mapper->SetIntegrationMode(mode);
     std::vector<float> rgba = scene.Render();
-    const int p = 4 * PixelAt(15.5, 15.5);
+    const int p = PixelAt(15.5, 15.5);
     const double alpha = rgba[p + 3];
-    char text[200];
-    std::snprintf(text, sizeof(text), "%s: uniform slab alpha %.4f in [%.4f, %.4f] (+-0.004)",
-      ModeName(mode), alpha, alphaLow, alphaHigh);
-    Check(alpha > alphaLow - 0.004 && alpha < alphaHigh + 0.004, text);
-    std::snprintf(text, sizeof(text), "%s: white ETF gives grey = alpha (%.4f vs %.4f)",
-      ModeName(mode), rgba[p], alpha);
-    Check(std::fabs(rgba[p] - alpha) < 0.003, text);
-    Check(AllFinite(rgba), std::string(ModeName(mode)) + ": all pixels finite, in [0,1]");
+    std::printf("%s: uniform slab alpha %.4f in [%.4f, %.4f] (+-0.004), grey %.4f\n",
+      ModeName(mode), alpha, alphaLow, alphaHigh, rgba[p]);
+    ETF_CHECK(alpha > alphaLow - 0.004 && alpha < alphaHigh + 0.004);
+    ETF_CHECK_NEAR(rgba[p], alpha, 0.003); // a white ETF gives grey = alpha
+    ETF_CHECK(AllFinite(rgba));
   }
 }
 
 // Two spheres: A (value 200, left, red ETF) and B (value 100, right, green ETF).
 void TestSpheres()
 {
-  auto image = MakeVolume([](int i, int j, int k) {
-    auto inside = [&](double cx) {
-      return (i - cx) * (i - cx) + (j - 15.5) * (j - 15.5) + (k - 15.5) * (k - 15.5) < 36.0;
-    };
-    return inside(8.0) ? 200 : (inside(23.0) ? 100 : 0);
-  });
+  auto image = etf_test::MakeVolume(&etf_test::TwoSpheres);
   Scene scene(image, 0.5);
-  const double covariance[3] = { 25.0, 0.0, 25.0 };
-  const double cA[2] = { 200.0, 0.0 }, cB[2] = { 100.0, 0.0 };
-  const double red[3] = { 1.0, 0.0, 0.0 }, green[3] = { 0.0, 1.0, 0.0 };
-  const int a = scene.Functions->AddFunction(cA, covariance, 0.3, red);
-  const int b = scene.Functions->AddFunction(cB, covariance, 0.3, green);
-  const int pA = 4 * PixelAt(8.0, 15.5), pB = 4 * PixelAt(23.0, 15.5);
-  const int pCorner = 4 * PixelAt(1.0, 1.0), pMiddle = 4 * PixelAt(15.5, 15.5);
+  scene.AddSphereFunctions();
+  const int a = 0, b = 1;
+  const int pA = PixelAt(8.0, 15.5), pB = PixelAt(23.0, 15.5);
+  const int pCorner = PixelAt(1.0, 1.0), pMiddle = PixelAt(15.5, 15.5);
 
   for (int mode = 0; mode < 3; ++mode)
   {
     scene.Mapper->SetIntegrationMode(mode);
     scene.Functions->SetVisibility(b, true);
     std::vector<float> both = scene.Render();
-    const std::string m = ModeName(mode);
-    Check(both[pA] > 0.5 && both[pA + 1] < 0.02 && both[pA + 3] > 0.5,
-      m + ": sphere A is red where expected");
-    Check(both[pB + 1] > 0.5 && both[pB] < 0.02 && both[pB + 3] > 0.5,
-      m + ": sphere B is green where expected");
-    Check(both[pCorner + 3] < 1e-3 && both[pMiddle + 3] < 1e-3, m + ": air stays transparent");
-    Check(AllFinite(both), m + ": all pixels finite, alpha in [0,1]");
+    std::printf("%s: spheres\n", ModeName(mode));
+    ETF_CHECK(both[pA] > 0.5 && both[pA + 1] < 0.02 && both[pA + 3] > 0.5); // A red
+    ETF_CHECK(both[pB + 1] > 0.5 && both[pB] < 0.02 && both[pB + 3] > 0.5); // B green
+    ETF_CHECK(both[pCorner + 3] < 1e-3 && both[pMiddle + 3] < 1e-3);        // air transparent
+    ETF_CHECK(AllFinite(both));
 
     const int builds = scene.Mapper->GetNumberOfShaderBuilds();
     const int uploads = scene.Mapper->GetNumberOfVolumeUploads();
     scene.Functions->SetVisibility(b, false);
     std::vector<float> hidden = scene.Render();
-    Check(hidden[pB + 3] < 1e-3, m + ": hidden ETF B vanishes");
-    Check(std::fabs(hidden[pA] - both[pA]) < 2e-3, m + ": sphere A unchanged when B is hidden");
-    Check(scene.Mapper->GetNumberOfRenderedFunctions() == 1, m + ": hidden ETF not sent");
+    ETF_CHECK(hidden[pB + 3] < 1e-3);                   // hidden ETF B vanishes
+    ETF_CHECK_NEAR(hidden[pA], both[pA], 2e-3);         // sphere A unchanged
+    ETF_CHECK(scene.Mapper->GetNumberOfRenderedFunctions() == 1); // hidden ETF not sent
     scene.Functions->SetVisibility(b, true);
 
     // Edits: translate, opacity, colour. Each must change the image, none may
@@ -237,20 +98,17 @@ void TestSpheres()
     std::vector<float> previous = scene.Render();
     scene.Functions->Translate(a, 8.0, 0.0);
     std::vector<float> moved = scene.Render();
-    Check(moved[pA + 3] < previous[pA + 3] - 0.05, m + ": translating ETF A dims sphere A");
+    ETF_CHECK(moved[pA + 3] < previous[pA + 3] - 0.05); // translating ETF A dims sphere A
     scene.Functions->SetPeakOpacity(b, 0.05);
     std::vector<float> fainter = scene.Render();
-    Check(fainter[pB + 3] < moved[pB + 3] - 0.1, m + ": lower opacity dims sphere B");
+    ETF_CHECK(fainter[pB + 3] < moved[pB + 3] - 0.1); // lower opacity dims sphere B
     scene.Functions->SetColor(b, 0.0, 0.0, 1.0);
     std::vector<float> blue = scene.Render();
-    Check(blue[pB + 2] > 0.05 && blue[pB + 1] < 1e-3, m + ": recoloured ETF B turns blue");
-    char text[200];
-    std::snprintf(text, sizeof(text), "%s: edits cost no shader build (%d -> %d) and no upload (%d -> %d)",
-      m.c_str(), builds, scene.Mapper->GetNumberOfShaderBuilds(), uploads,
-      scene.Mapper->GetNumberOfVolumeUploads());
-    Check(scene.Mapper->GetNumberOfShaderBuilds() == builds &&
-        scene.Mapper->GetNumberOfVolumeUploads() == uploads && uploads == 1,
-      text);
+    ETF_CHECK(blue[pB + 2] > 0.05 && blue[pB + 1] < 1e-3); // recoloured ETF B turns blue
+    std::printf("%s: edits: shader builds %d -> %d, uploads %d -> %d\n", ModeName(mode), builds,
+      scene.Mapper->GetNumberOfShaderBuilds(), uploads, scene.Mapper->GetNumberOfVolumeUploads());
+    ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds);
+    ETF_CHECK(scene.Mapper->GetNumberOfVolumeUploads() == uploads && uploads == 1);
     scene.Functions->Undo();
     scene.Functions->Undo();
     scene.Functions->Undo();
@@ -261,10 +119,10 @@ void TestSpheres()
     scene.Mapper->EmptySpaceSkippingOn();
     std::vector<float> skip = scene.Render();
     const double d = MaxDifference(noSkip, skip);
-    std::snprintf(text, sizeof(text), "%s: skipping on vs off max difference %.2e <= 1/256 (%d of %d blocks active)",
-      m.c_str(), d, scene.Mapper->GetNumberOfActiveBlocks(), 64);
-    Check(d <= 1.0 / 256.0 && scene.Mapper->GetNumberOfActiveBlocks() < 64, text);
-    Check(MaxDifference(skip, both) < 1e-6, m + ": undo restores the first image");
+    std::printf("%s: skipping on vs off max difference %.2e <= 1/256 (%d of %d blocks active)\n",
+      ModeName(mode), d, scene.Mapper->GetNumberOfActiveBlocks(), 64);
+    ETF_CHECK(d <= 1.0 / 256.0 && scene.Mapper->GetNumberOfActiveBlocks() < 64);
+    ETF_CHECK(MaxDifference(skip, both) < 1e-6); // undo restores the first image
   }
 
   // A mode switch rebuilds the shader exactly once.
@@ -272,7 +130,7 @@ void TestSpheres()
   scene.Mapper->SetIntegrationModeToAnalytic();
   scene.Render();
   scene.Render();
-  Check(scene.Mapper->GetNumberOfShaderBuilds() == builds + 1, "a mode switch rebuilds once");
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds + 1); // a mode switch rebuilds once
 }
 
 // Analytic pre-integration and point sampling converge to the same image at a
@@ -280,7 +138,7 @@ void TestSpheres()
 // misses most of a narrow ETF (sigma 2 in value) that analytic still catches.
 void TestAnalyticVersusPointSampled()
 {
-  auto image = MakeVolume([](int i, int j, int k) {
+  auto image = etf_test::MakeVolume([](int i, int j, int k) {
     double r = std::sqrt((i - 15.5) * (i - 15.5) + (j - 15.5) * (j - 15.5) + (k - 15.5) * (k - 15.5));
     return static_cast<int>(std::max(0.0, 250.0 - 18.0 * r)); // smooth radial ramp
   });
@@ -293,16 +151,12 @@ void TestAnalyticVersusPointSampled()
   scene.Mapper->SetIntegrationModeToPointSampled();
   std::vector<float> pointFine = scene.Render();
   const double d = MaxDifference(analyticFine, pointFine);
-  char text[200];
-  std::snprintf(text, sizeof(text), "analytic vs point-sampled at step 0.1: max difference %.4f < 0.01", d);
-  Check(d < 0.01, text);
-  float peak = 0.0f;
-  for (size_t i = 3; i < analyticFine.size(); i += 4)
-  {
-    peak = std::max(peak, analyticFine[i]);
-  }
-  std::snprintf(text, sizeof(text), "the shell is visible (peak alpha %.3f > 0.1)", peak);
-  Check(peak > 0.1f, text);
+  const float peak = etf_test::MaxAlpha(analyticFine);
+  std::printf("analytic vs point-sampled at step 0.1: max difference %.4f < 0.01; shell peak "
+              "alpha %.3f > 0.1\n",
+    d, peak);
+  ETF_CHECK(d < 0.01);
+  ETF_CHECK(peak > 0.1f);
 
   scene.Mapper->SetSampleDistance(2.0);
   std::vector<float> pointCoarse = scene.Render();
@@ -313,10 +167,11 @@ void TestAnalyticVersusPointSampled()
   const double ea = MaxDifference(analyticCoarse, analyticFine);
   const double ep = MaxDifference(pointCoarse, analyticFine);
   const double en = MaxDifference(numericalCoarse, analyticCoarse);
-  std::snprintf(text, sizeof(text), "step 2: analytic error %.4f < point-sampled error %.4f", ea, ep);
-  Check(ea < ep, text);
-  std::snprintf(text, sizeof(text), "step 2: numerical (table erf) vs analytic max difference %.4f < 0.006", en);
-  Check(en < 0.006, text);
+  std::printf("step 2: analytic error %.4f < point-sampled error %.4f; numerical (table erf) vs "
+              "analytic %.4f < 0.006\n",
+    ea, ep, en);
+  ETF_CHECK(ea < ep);
+  ETF_CHECK(en < 0.006);
 }
 
 // Two fields: component 0 = 100 in the left half, 200 in the right half,
@@ -339,68 +194,47 @@ void TestTwoFields()
   const double center[2] = { 200.0, 50.0 }, covariance[3] = { 25.0, 0.0, 25.0 };
   const double white[3] = { 1.0, 1.0, 1.0 };
   scene.Functions->AddFunction(center, covariance, 0.2, white);
-  scene.Mapper->SetFeatureModeToTwoFields();
+  scene.Functions->GetFeatureSpace()->SetModeToTwoFields();
   std::vector<float> rgba = scene.Render();
-  const float topRight = rgba[4 * PixelAt(26.0, 26.0) + 3];
-  const float topLeft = rgba[4 * PixelAt(5.0, 26.0) + 3];
-  const float bottomRight = rgba[4 * PixelAt(26.0, 5.0) + 3];
-  char text[200];
-  std::snprintf(text, sizeof(text), "two fields: top-right alpha %.3f > 0.9, top-left %.4f and bottom-right %.4f < 1e-3",
+  const float topRight = rgba[PixelAt(26.0, 26.0) + 3];
+  const float topLeft = rgba[PixelAt(5.0, 26.0) + 3];
+  const float bottomRight = rgba[PixelAt(26.0, 5.0) + 3];
+  std::printf("two fields: top-right alpha %.3f > 0.9, top-left %.4f and bottom-right %.4f < 1e-3\n",
     topRight, topLeft, bottomRight);
-  Check(topRight > 0.9f && topLeft < 1e-3f && bottomRight < 1e-3f, text);
-  Check(AllFinite(rgba), "two fields: all pixels finite");
+  ETF_CHECK(topRight > 0.9f && topLeft < 1e-3f && bottomRight < 1e-3f);
+  ETF_CHECK(AllFinite(rgba));
 }
 
-// Bad states: no transfer function, too many ETFs. Neither may crash.
-void TestBadStates()
+// No transfer function: one warning, nothing drawn, no crash; PrintSelf.
+void TestNoTransferFunction()
 {
-  auto image = MakeVolume([](int i, int, int) { return i * 8; });
+  auto image = etf_test::MakeVolume([](int i, int, int) { return i * 8; });
   Scene scene(image, 1.0);
   vtkNew<etf_test::MessageObserver> messages;
   messages->Observe(scene.Mapper);
   scene.Mapper->SetTransferFunction(nullptr);
   std::vector<float> empty = scene.Render();
-  Check(empty[4 * PixelAt(15.5, 15.5) + 3] == 0.0f, "no transfer function draws nothing");
-  Check(messages->GetWarnings() == 1 && messages->LastContains("No ETF transfer function"),
-    "no transfer function: one warning");
-  messages->Reset();
-  scene.Mapper->SetTransferFunction(scene.Functions);
-  const double cov[3] = { 100.0, 0.0, 100.0 }, white[3] = { 1, 1, 1 };
-  for (int i = 0; i < 20; ++i)
-  {
-    const double c[2] = { 8.0 * i, 4.0 };
-    scene.Functions->AddFunction(c, cov, 0.05, white);
-  }
-  std::vector<float> many = scene.Render();
-  Check(scene.Mapper->GetNumberOfRenderedFunctions() ==
-      vtkEllipsoidalGaussianVolumeMapper::GetMaximumNumberOfFunctions(),
-    "too many ETFs: the first 16 are rendered");
-  Check(messages->GetWarnings() >= 1 && messages->LastContains("visible ETFs"),
-    "too many ETFs: a warning");
-  Check(AllFinite(many), "too many ETFs: pixels finite");
+  scene.Render();
+  ETF_CHECK(empty[PixelAt(15.5, 15.5) + 3] == 0.0f);
+  ETF_CHECK(messages->GetWarnings() == 1 && messages->LastContains("No ETF transfer function"));
   std::ostringstream printed;
   scene.Mapper->Print(printed);
-  Check(printed.str().find("IntegrationMode: Analytic") != std::string::npos &&
-      printed.str().find("NumberOfVolumeUploads: 1") != std::string::npos &&
-      printed.str().find("WarnedTooManyFunctions: 1") != std::string::npos,
-    "PrintSelf reports mode, counters and warnings");
+  ETF_CHECK(printed.str().find("IntegrationMode: Analytic") != std::string::npos);
+  ETF_CHECK(printed.str().find("NumberOfRenders: 0") != std::string::npos);
 }
 } // namespace
 
 int TestEllipsoidalGaussianVolumeMapper(int, char*[])
 {
   for (auto test : { &TestUniformSlab, &TestSpheres, &TestAnalyticVersusPointSampled, &TestTwoFields,
-         &TestBadStates })
+         &TestNoTransferFunction })
   {
     auto start = std::chrono::steady_clock::now();
     test();
-    std::fflush(stdout);
     std::printf("(%.1f s)\n",
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  std::printf("%d failure(s)\n", Failures);
-  std::fflush(stdout);
-  return Failures == 0 ? 0 : 1;
+  return ETF_TEST_RESULT();
 }
 
 int main(int argc, char* argv[])

@@ -37,7 +37,7 @@ def main():
     mapper.SetIntegrationModeToAnalytic()
     check(mapper.GetIntegrationMode() == vtkEllipsoidalGaussianVolumeMapper.ANALYTIC,
           "integration mode setter wrapped")
-    check(mapper.GetMaximumNumberOfFunctions() == 16, "maximum number of ETFs is 16")
+    check(mapper.GetMaximumNumberOfFunctions() == 64, "maximum number of ETFs is 64")
 
     prop = vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()

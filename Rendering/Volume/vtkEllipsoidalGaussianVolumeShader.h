@@ -1,0 +1,89 @@
+/**
+ * @class   vtkEllipsoidalGaussianVolumeShader
+ * @brief   the ETF mapper's fragment shader replacements, kept on each volume's shader property
+ *
+ * Private helper of vtkEllipsoidalGaussianVolumeMapper (not wrapped). VTK 9.1
+ * gives a vtkOpenGLGPUVolumeRayCastMapper subclass no virtual shader hooks, so
+ * the ETF ray loop goes in as replacements (replaceFirst = true) on the
+ * rendered volume's vtkShaderProperty. That property belongs to the volume
+ * and to its user, who may clear it or add replacements of their own, and a
+ * mapper shared by two volumes sees two properties. Apply() therefore checks
+ * the property of the volume being rendered, on every render:
+ *
+ * - a missing or outdated replacement of an owned tag (cleared, or installed
+ *   by this helper for another configuration) is (re)installed silently;
+ * - a replacement of an owned tag that this helper did not install (the
+ *   user's) is overwritten and reported: the mapper wins, since the ETF model
+ *   cannot run without these tags;
+ * - a replaceFirst = false replacement of an owned tag is reported: the
+ *   mapper's replacement runs first and VTK's own replacements then remove
+ *   the tag, so it can never take effect (it is left in place);
+ * - replacements of every other tag are left alone (VTK applies them);
+ * - custom template code (SetFragmentShaderCode) that lacks an owned tag
+ *   cannot carry the ETF model: Apply() returns false with the reason.
+ *
+ * The detailed check runs when the property's GetShaderMTime() differs from
+ * the one recorded after the last check of that property (every change of a
+ * replacement or of the custom uniform list bumps it); otherwise Apply() costs
+ * one lookup. Properties are remembered through weak pointers.
+ */
+#ifndef vtkEllipsoidalGaussianVolumeShader_h
+#define vtkEllipsoidalGaussianVolumeShader_h
+
+#include "vtkType.h"        // For vtkMTimeType
+#include "vtkWeakPointer.h" // For the remembered properties
+
+#include <string> // For the code
+#include <vector> // For the lists
+
+class vtkShaderProperty;
+
+class vtkEllipsoidalGaussianVolumeShader
+{
+public:
+  /** What the replacement code depends on (each is a compile-time switch). */
+  struct Configuration
+  {
+    int IntegrationMode = 0; // vtkEllipsoidalGaussianVolumeMapper::IntegrationModes
+    bool TwoFields = false;
+    int Components[2] = { 0, 1 }; // texture component of each feature axis
+    bool Skipping = true;
+    int MaximumFunctions = 64;
+    int ErfTableSize = 1024;
+    double ErfTableRange = 4.0;
+  };
+
+  /** The tags the mapper replaces (replaceFirst = true), in a fixed order. */
+  static const std::vector<std::string>& GetOwnedTags();
+
+  /** Sets the replacement code of every owned tag for a configuration. */
+  void SetConfiguration(const Configuration& configuration);
+
+  /** The replacement of an owned tag for the current configuration ("" for others). */
+  const std::string& GetCode(const std::string& tag) const;
+
+  /**
+   * Makes property hold the replacements of the current configuration (see
+   * the class description). Appends one line per reported replacement to
+   * warnings; returns false, with the reason in error, when the ETF model
+   * cannot run on this property.
+   */
+  bool Apply(vtkShaderProperty* property, std::string& warnings, std::string& error);
+
+private:
+  struct PropertyState
+  {
+    vtkWeakPointer<vtkShaderProperty> Property;
+    vtkMTimeType CheckedTime = 0;
+    std::vector<std::string> Installed; // per owned tag, what this helper put there
+    std::string Error;                  // the reason the last check failed, if it did
+  };
+
+  PropertyState& StateOf(vtkShaderProperty* property);
+  bool Check(vtkShaderProperty* property, PropertyState& state, std::string& warnings);
+
+  std::vector<std::string> Code; // per owned tag
+  std::vector<PropertyState> States;
+};
+
+#endif
