@@ -4,8 +4,10 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkETFFeatureSpace.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -18,46 +20,72 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkEllipsoidalGaussianReferenceRenderer);
 
 namespace
 {
-// The feature field at voxel centres, interpolated trilinearly. For
-// VALUE_GRADIENT it holds (value, gx, gy, gz) with the gradient by central
-// differences on clamped indices: trilinear interpolation of that field equals
-// the render model's central differences of the interpolated field at
-// p +- spacing with clamped positions (both are linear in each cell, and they
-// agree at the voxel centres), so one interpolation gives the exact feature.
+// The feature field at voxel centres, interpolated trilinearly. In
+// VALUE_GRADIENT_MAGNITUDE it holds (value, gx, gy, gz) with the gradient by
+// central differences on clamped indices: trilinear interpolation of that
+// field equals the render model's central differences of the interpolated
+// field at p +- spacing with clamped positions (both are linear in each cell,
+// and they agree at the voxel centres), so one interpolation gives the exact
+// feature. In TWO_FIELDS it holds the two axes' values. Each axis reads
+// component c of its array (the tuple magnitude for c = -1), as the set's
+// vtkETFFeatureSpace names them; the two arrays may differ.
 class VoxelFeatureField : public etf::FeatureSampler
 {
 public:
-  bool Build(vtkImageData* image, int mode)
+  bool Build(vtkImageData* image, vtkETFFeatureSpace* space, std::string& error)
   {
-    vtkDataArray* scalars = image->GetPointData()->GetScalars();
-    if (!scalars)
+    const bool twoFields = space->GetMode() == vtkETFFeatureSpace::TWO_FIELDS;
+    vtkDataArray* arrays[2] = { nullptr, nullptr };
+    int components[2] = { 0, 0 };
+    const vtkIdType count = image->GetNumberOfPoints();
+    for (int axis = 0; axis < (twoFields ? 2 : 1); ++axis)
     {
-      return false;
-    }
-    const int needed = mode == vtkEllipsoidalGaussianReferenceRenderer::TWO_COMPONENTS ? 2 : 1;
-    if (scalars->GetNumberOfComponents() < needed)
-    {
-      return false;
+      const std::string name = space->GetArrayName(axis);
+      arrays[axis] = name.empty() ? image->GetPointData()->GetScalars()
+                                  : image->GetPointData()->GetArray(name.c_str());
+      components[axis] = space->GetArrayComponent(axis);
+      std::ostringstream why;
+      why << "the feature space (" << space->Describe() << ") reads "
+          << (name.empty() ? std::string("the active point scalars") : "point array '" + name + "'")
+          << " on axis " << axis;
+      if (!arrays[axis] || arrays[axis]->GetNumberOfTuples() != count)
+      {
+        error = why.str() + ", which the input does not have";
+        return false;
+      }
+      if (components[axis] < -1 || components[axis] >= arrays[axis]->GetNumberOfComponents())
+      {
+        why << ": component " << components[axis] << " does not exist ("
+            << arrays[axis]->GetNumberOfComponents() << " component(s))";
+        error = why.str();
+        return false;
+      }
     }
     image->GetDimensions(this->Dimensions);
     image->GetOrigin(this->Origin);
     image->GetSpacing(this->Spacing);
-    this->Gradient = needed == 1;
+    this->Gradient = !twoFields;
     this->Stride = this->Gradient ? 4 : 2;
-    const vtkIdType count = scalars->GetNumberOfTuples();
     this->Field.assign(static_cast<std::size_t>(count) * this->Stride, 0.0);
+    auto value = [&](int axis, vtkIdType i) {
+      return components[axis] >= 0 ? arrays[axis]->GetComponent(i, components[axis])
+                                   : vtkMath::Norm(arrays[axis]->GetTuple(i),
+                                       arrays[axis]->GetNumberOfComponents());
+    };
     for (vtkIdType i = 0; i < count; ++i)
     {
-      this->Field[i * this->Stride] = scalars->GetComponent(i, 0);
+      this->Field[i * this->Stride] = value(0, i);
       if (!this->Gradient)
       {
-        this->Field[i * this->Stride + 1] = scalars->GetComponent(i, 1);
+        this->Field[i * this->Stride + 1] = value(1, i);
       }
     }
     if (this->Gradient)
@@ -227,8 +255,37 @@ struct vtkEllipsoidalGaussianReferenceRenderer::Internals
   vtkSmartPointer<vtkImageData> Output = vtkSmartPointer<vtkImageData>::New();
   VoxelFeatureField Field;
   vtkMTimeType FieldTime = 0;
+  vtkMTimeType FieldSpaceTime = 0;
   vtkImageData* FieldInput = nullptr;
-  int FieldMode = -1;
+  vtkETFFeatureSpace* FieldSpace = nullptr;
+  // The feature space without a transfer function (EvaluateFeatures).
+  vtkNew<vtkETFFeatureSpace> DefaultSpace;
+
+  vtkETFFeatureSpace* Space()
+  {
+    return this->Functions ? this->Functions->GetFeatureSpace() : this->DefaultSpace.Get();
+  }
+
+  // Builds the field when the input or the feature space changed.
+  bool PrepareField(std::string& error)
+  {
+    vtkETFFeatureSpace* space = this->Space();
+    if (this->FieldInput == this->Input && this->FieldSpace == space &&
+      this->FieldTime >= this->Input->GetMTime() && this->FieldSpaceTime == space->GetMTime())
+    {
+      return true;
+    }
+    this->FieldInput = nullptr;
+    if (!this->Field.Build(this->Input, space, error))
+    {
+      return false;
+    }
+    this->FieldInput = this->Input;
+    this->FieldSpace = space;
+    this->FieldTime = this->Input->GetMTime();
+    this->FieldSpaceTime = space->GetMTime();
+    return true;
+  }
 };
 
 vtkEllipsoidalGaussianReferenceRenderer::vtkEllipsoidalGaussianReferenceRenderer()
@@ -294,23 +351,6 @@ vtkImageData* vtkEllipsoidalGaussianReferenceRenderer::GetOutput()
 
 namespace
 {
-bool PrepareField(vtkImageData* input, int mode, VoxelFeatureField& field, vtkMTimeType& time,
-  vtkImageData*& builtFrom, int& builtMode)
-{
-  if (builtFrom == input && builtMode == mode && time >= input->GetMTime())
-  {
-    return true;
-  }
-  if (!field.Build(input, mode))
-  {
-    return false;
-  }
-  builtFrom = input;
-  builtMode = mode;
-  time = input->GetMTime();
-  return true;
-}
-
 void SetWorldToData(vtkVolume* volume, VoxelFeatureField& field)
 {
   double m[4][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, 0, 1 } };
@@ -335,10 +375,8 @@ void SetWorldToData(vtkVolume* volume, VoxelFeatureField& field)
 bool vtkEllipsoidalGaussianReferenceRenderer::EvaluateFeatures(
   const double worldPoint[3], double features[2])
 {
-  vtkImageData* input = this->Impl->Input;
-  if (!input ||
-    !PrepareField(input, this->FeatureMode, this->Impl->Field, this->Impl->FieldTime,
-      this->Impl->FieldInput, this->Impl->FieldMode))
+  std::string error;
+  if (!this->Impl->Input || !this->Impl->PrepareField(error))
   {
     return false;
   }
@@ -367,11 +405,10 @@ bool vtkEllipsoidalGaussianReferenceRenderer::Render()
     vtkErrorMacro("Empty input volume.");
     return false;
   }
-  if (!PrepareField(impl.Input, this->FeatureMode, impl.Field, impl.FieldTime, impl.FieldInput,
-        impl.FieldMode))
+  std::string error;
+  if (!impl.PrepareField(error))
   {
-    vtkErrorMacro("The input needs point scalars with "
-      << (this->FeatureMode == TWO_COMPONENTS ? "two components" : "a component"));
+    vtkErrorMacro(<< "Cannot render: " << error << ".");
     return false;
   }
   SetWorldToData(impl.Volume, impl.Field);
@@ -504,8 +541,7 @@ void vtkEllipsoidalGaussianReferenceRenderer::PrintSelf(ostream& os, vtkIndent i
   os << indent << "VolumeProperty: " << this->Impl->Property.Get() << "\n";
   os << indent << "Volume: " << this->Impl->Volume.Get() << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
-  os << indent << "FeatureMode: "
-     << (this->FeatureMode == TWO_COMPONENTS ? "TWO_COMPONENTS" : "VALUE_GRADIENT") << "\n";
+  os << indent << "FeatureSpace: " << this->Impl->Space()->Describe() << "\n";
   os << indent << "MaximumStep: " << this->MaximumStep << " voxels\n";
   os << indent << "MinimumStep: " << this->MinimumStep << " voxels\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";

@@ -12,9 +12,14 @@
  * features, adaptive sub-steps of at most MaximumStep voxels with the exact
  * segment integral on each (Documentation/reference-renderer.md).
  *
- * Features (render model): VALUE_GRADIENT = (trilinear value of component 0,
- * magnitude of the trilinear central-difference gradient in world units, with
- * positions clamped to the box); TWO_COMPONENTS = (component 0, component 1).
+ * Features (render model) are those of the transfer function's
+ * vtkETFFeatureSpace: VALUE_GRADIENT_MAGNITUDE = (trilinear value of the
+ * axis-0 array's component, magnitude of the trilinear central-difference
+ * gradient in world units, with positions clamped to the box); TWO_FIELDS =
+ * (the trilinear values of the two axes' components). The CPU reads any point
+ * array and component the feature space names, the tuple magnitude (-1)
+ * and two different arrays included; an array or component the input does
+ * not have is an error.
  *
  * The output is a W x H x 1 vtkImageData with a 4-component double array
  * "RGBA": premultiplied colour over a black background and opacity; pixel
@@ -41,12 +46,6 @@ public:
   vtkTypeMacro(vtkEllipsoidalGaussianReferenceRenderer, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum FeatureModes
-  {
-    VALUE_GRADIENT = 0,
-    TWO_COMPONENTS = 1
-  };
-
   ///@{
   /** The volume (point scalars). Required. */
   void SetInputData(vtkImageData* input);
@@ -54,7 +53,7 @@ public:
   ///@}
 
   ///@{
-  /** The ETF set; only visible ETFs contribute. Required. */
+  /** The ETF set and its feature space; only visible ETFs contribute. Required. */
   void SetTransferFunction(vtkEllipsoidalGaussianTransferFunction* functions);
   vtkEllipsoidalGaussianTransferFunction* GetTransferFunction();
   ///@}
@@ -81,12 +80,6 @@ public:
   /** Image size in pixels. Default 256 x 256. */
   vtkSetVector2Macro(ImageSize, int);
   vtkGetVector2Macro(ImageSize, int);
-  ///@}
-
-  ///@{
-  /** Feature space. Default VALUE_GRADIENT. */
-  vtkSetClampMacro(FeatureMode, int, VALUE_GRADIENT, TWO_COMPONENTS);
-  vtkGetMacro(FeatureMode, int);
   ///@}
 
   ///@{
@@ -134,8 +127,10 @@ public:
   vtkGetMacro(LastSubSteps, long long);
 
   /**
-   * Features at a world point (for tests); false outside the box or without
-   * input. Uses the same field as Render.
+   * Features at a world point (for tests); false without input or when the
+   * feature space cannot be read from it. Uses the same field as Render, in
+   * the transfer function's feature space (VALUE_GRADIENT_MAGNITUDE of the
+   * active scalars without one).
    */
   bool EvaluateFeatures(const double worldPoint[3], double features[2]);
 
@@ -144,7 +139,6 @@ protected:
   ~vtkEllipsoidalGaussianReferenceRenderer() override;
 
   int ImageSize[2] = { 256, 256 };
-  int FeatureMode = VALUE_GRADIENT;
   double MaximumStep = 0.25;
   double MinimumStep = 1.0 / 128.0;
   double Tolerance = 1e-6;
