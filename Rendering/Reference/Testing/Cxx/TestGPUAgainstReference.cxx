@@ -32,6 +32,9 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "etfImageComparison.h"
+#include "etfTestUtilities.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -43,29 +46,10 @@ namespace
 constexpr int ImageSize = 96;
 constexpr double SampleDistance = 0.5; // voxels (spacing 2 after the shrink)
 
-struct ErrorStatistics
+// RMSE and maximum over all pixels and the four RGBA channels.
+etf_test::ImageDifference CompareWithReference(vtkFloatArray* gpu, vtkImageData* reference)
 {
-  double Rmse = 0.0;
-  double Maximum = 0.0;
-};
-
-ErrorStatistics CompareWithReference(vtkFloatArray* gpu, vtkImageData* reference)
-{
-  vtkDataArray* truth = reference->GetPointData()->GetScalars();
-  ErrorStatistics e;
-  double sum = 0.0;
-  const vtkIdType n = truth->GetNumberOfTuples();
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      const double d = gpu->GetComponent(p, c) - truth->GetComponent(p, c);
-      sum += d * d;
-      e.Maximum = std::max(e.Maximum, std::fabs(d));
-    }
-  }
-  e.Rmse = std::sqrt(sum / (4.0 * n));
-  return e;
+  return etf_test::CompareWithImage(gpu, reference, 4);
 }
 
 vtkSmartPointer<vtkFloatArray> ReadWindow(vtkRenderWindow* window)
@@ -150,8 +134,6 @@ int main(int argc, char* argv[])
   reference->SetMaximumStep(1.0);
   reference->SetRelativeTolerance(1e-4);
 
-  int failures = 0;
-
   // 1. Geometry: VTK's stock mapper with a value-only, single-colour ETF.
   {
     vtkNew<vtkEllipsoidalGaussianTransferFunction> valueOnly;
@@ -188,13 +170,13 @@ int main(int argc, char* argv[])
     reference->SetCamera(renderer->GetActiveCamera());
     reference->SetTransferFunction(valueOnly);
     reference->Render();
-    const ErrorStatistics e = CompareWithReference(ReadWindow(window), reference->GetOutput());
+    const etf_test::ImageDifference e =
+      CompareWithReference(ReadWindow(window), reference->GetOutput());
     // Measured RMSE 0.0023, max 0.024-0.027 (1D TF table and 8-bit
     // framebuffer included); bounds 1.5x.
-    const bool ok = e.Rmse <= 0.0035 && e.Maximum <= 0.04;
-    std::printf("stock VTK 1D TF (geometry check): RMSE %.5f max %.5f (mean alpha %.4f) %s\n", e.Rmse,
-      e.Maximum, Mean(reference->GetOutput(), 3), ok ? "ok" : "FAIL");
-    failures += ok ? 0 : 1;
+    std::printf("stock VTK 1D TF (geometry check): RMSE %.5f max %.5f (mean alpha %.4f)\n", e.Rmse,
+      e.Maximum, Mean(reference->GetOutput(), 3));
+    ETF_CHECK(e.Valid && e.Rmse <= 0.0035 && e.Maximum <= 0.04);
     volume->SetProperty(property);
   }
 
@@ -213,7 +195,7 @@ int main(int argc, char* argv[])
     reference->Render();
     vtkNew<vtkFloatArray> fast;
     fast->DeepCopy(reference->GetOutput()->GetPointData()->GetScalars());
-    const ErrorStatistics d = CompareWithReference(fast, strict);
+    const etf_test::ImageDifference d = CompareWithReference(fast, strict);
     std::printf("fast vs strict reference: RMSE %.3e max %.3e\n", d.Rmse, d.Maximum);
   }
   reference->Render();
@@ -245,11 +227,11 @@ int main(int argc, char* argv[])
   {
     mapper->SetIntegrationMode(b.Mode);
     window->Render();
-    const ErrorStatistics e = CompareWithReference(ReadWindow(window), reference->GetOutput());
-    const bool ok = e.Rmse <= b.Rmse && e.Maximum <= b.Maximum;
-    std::printf("%-14s RMSE %.5f (bound %.3f)  max %.5f (bound %.3f) %s\n", b.Name, e.Rmse, b.Rmse,
-      e.Maximum, b.Maximum, ok ? "ok" : "FAIL");
-    failures += ok ? 0 : 1;
+    const etf_test::ImageDifference e =
+      CompareWithReference(ReadWindow(window), reference->GetOutput());
+    std::printf("%-14s RMSE %.5f (bound %.4f)  max %.5f (bound %.3f)\n", b.Name, e.Rmse, b.Rmse,
+      e.Maximum, b.Maximum);
+    ETF_CHECK(e.Valid && e.Rmse <= b.Rmse && e.Maximum <= b.Maximum);
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return ETF_TEST_RESULT();
 }

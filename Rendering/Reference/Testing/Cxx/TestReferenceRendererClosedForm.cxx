@@ -29,6 +29,9 @@
 #include "vtkPointData.h"
 #include "vtkVolumeProperty.h"
 
+#include "etfMessageObserver.h"
+#include "etfTestUtilities.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -51,8 +54,6 @@ constexpr double UnitDistance = 2.0;
 // (diagnosis). The exit-cell scene always runs at 0.37 voxel, a distance that
 // does not divide the ray: it checks the partial last segment.
 constexpr double GPUTolerance[3] = { 0.004, 0.004, 0.035 };
-
-int failures = 0;
 
 vtkSmartPointer<vtkImageData> MakeLinearVolume()
 {
@@ -222,10 +223,7 @@ bool CheckPixels(const Scenario& s, vtkDataArray* rgba, double depth, double tol
 void CheckImage(const Scenario& s, vtkImageData* image, double depth, double tolerance,
   const char* who)
 {
-  if (!CheckPixels(s, image->GetPointData()->GetScalars(), depth, tolerance, who))
-  {
-    ++failures;
-  }
+  ETF_CHECK(CheckPixels(s, image->GetPointData()->GetScalars(), depth, tolerance, who));
 }
 
 // Absolute tolerance for the GPU (8-bit framebuffer), relative for the CPU.
@@ -315,10 +313,7 @@ void CheckGPU(vtkImageData* volumeData, vtkCamera* camera, vtkVolumeProperty* pr
       const double depth = (m.Id == vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED && pointAgainstSum)
         ? PointSampledOpticalDepth(s.Functions, sampleDistanceVoxels * Spacing[2])
         : ClosedFormOpticalDepth(s.Functions);
-      if (!CheckPixels(s, pixels, depth, m.Tolerance, m.Name, &worst))
-      {
-        ++failures;
-      }
+      ETF_CHECK(CheckPixels(s, pixels, depth, m.Tolerance, m.Name, &worst));
       modeWorst = std::max(modeWorst, worst);
     }
     std::printf("GPU %s: worst absolute error %.4f over all scenes (bound %.4f)\n", m.Name,
@@ -391,22 +386,11 @@ int main(int, char*[])
   }
   CheckGPU(volume, camera, property, exitCell, 0.37, true);
 
-  // The renderer must report bad input, not crash.
-  // (Its error message is silenced: CTest fails on "ERROR:".)
+  // The renderer must report bad input, not crash (the error is caught).
   vtkNew<vtkEllipsoidalGaussianReferenceRenderer> empty;
-  vtkObject::GlobalWarningDisplayOff();
-  const bool renderedNothing = empty->Render();
-  vtkObject::GlobalWarningDisplayOn();
-  if (renderedNothing)
-  {
-    std::printf("Render without input should fail\n");
-    ++failures;
-  }
-
-  if (failures)
-  {
-    std::printf("%d failure(s)\n", failures);
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  vtkNew<etf_test::MessageObserver> messages;
+  messages->Observe(empty);
+  ETF_CHECK(!empty->Render());
+  ETF_CHECK(messages->GetErrors() == 1 && messages->LastContains("needs an input"));
+  return ETF_TEST_RESULT();
 }

@@ -6,6 +6,8 @@
 // ETF_UPDATE_BASELINES=1 writes the baselines instead. Run under xvfb-run.
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "etfImageComparison.h"
+#include "etfTestUtilities.h"
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
@@ -28,16 +30,7 @@
 namespace
 {
 constexpr int Size = 256;
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
-  if (!ok)
-  {
-    ++Failures;
-  }
-}
+constexpr double BadPixelLevels = 24.0; // a pixel is bad when a channel is off by more
 
 std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
 {
@@ -57,51 +50,6 @@ bool FileExists(const std::string& path)
   return stat(path.c_str(), &info) == 0;
 }
 
-struct Difference
-{
-  double Rmse = 1e9;
-  double FractionOver = 1.0; // pixels with a channel off by > 24 levels
-};
-
-// Per-channel RMSE over RGB (0..255) and the fraction of bad pixels; flip
-// compares against the baseline mirrored top to bottom.
-Difference Compare(vtkImageData* image, vtkImageData* baseline, bool flip)
-{
-  Difference d;
-  int a[3], b[3];
-  image->GetDimensions(a);
-  baseline->GetDimensions(b);
-  if (a[0] != b[0] || a[1] != b[1] || image->GetNumberOfScalarComponents() < 3 ||
-    baseline->GetNumberOfScalarComponents() < 3)
-  {
-    return d;
-  }
-  const int ca = image->GetNumberOfScalarComponents();
-  const int cb = baseline->GetNumberOfScalarComponents();
-  auto* pa = static_cast<unsigned char*>(image->GetScalarPointer());
-  auto* pb = static_cast<unsigned char*>(baseline->GetScalarPointer());
-  double sum = 0.0;
-  long bad = 0;
-  for (int y = 0; y < a[1]; ++y)
-  {
-    const int yb = flip ? a[1] - 1 - y : y;
-    for (int x = 0; x < a[0]; ++x)
-    {
-      bool off = false;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double diff = double(pa[(y * a[0] + x) * ca + c]) - pb[(yb * a[0] + x) * cb + c];
-        sum += diff * diff;
-        off = off || std::fabs(diff) > 24.0;
-      }
-      bad += off ? 1 : 0;
-    }
-  }
-  d.Rmse = std::sqrt(sum / (3.0 * a[0] * a[1]));
-  d.FractionOver = double(bad) / (a[0] * a[1]);
-  return d;
-}
-
 void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   const std::string& name, const std::string& volumeFile, const std::string& etfFile, bool update)
 {
@@ -110,7 +58,9 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   reader->Update();
   vtkNew<vtkEllipsoidalGaussianTransferFunction> functions;
   const bool loaded = functions->Load(etfFile.c_str());
-  Check(loaded && functions->GetNumberOfFunctions() > 0, name + ": ETFs loaded from " + etfFile);
+  std::printf("%s: %d ETFs loaded from %s\n", name.c_str(), functions->GetNumberOfFunctions(),
+    etfFile.c_str());
+  ETF_CHECK(loaded && functions->GetNumberOfFunctions() > 0);
   if (!loaded)
   {
     return;
@@ -161,25 +111,21 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
       writer->SetInputData(grab->GetOutput());
       writer->Write();
       std::printf("wrote baseline %s\n", file.c_str());
-      if (!update)
-      {
-        Check(false, name + " " + modes[mode] + ": baseline was missing (now written)");
-      }
+      ETF_CHECK(update); // without ETF_UPDATE_BASELINES a missing baseline fails
       continue;
     }
     vtkNew<vtkPNGReader> png;
     png->SetFileName(file.c_str());
     png->Update();
-    const Difference same = Compare(grab->GetOutput(), png->GetOutput(), false);
-    const Difference flipped = Compare(grab->GetOutput(), png->GetOutput(), true);
-    char text[300];
-    std::snprintf(text, sizeof(text),
-      "%s %s: RMSE %.3f <= 2 levels, %.4f%% pixels off by > 24 (<= 0.5%%)", name.c_str(),
-      modes[mode], same.Rmse, 100.0 * same.FractionOver);
-    Check(same.Rmse <= 2.0 && same.FractionOver <= 0.005, text);
-    std::snprintf(text, sizeof(text), "%s %s: the flipped baseline fails (RMSE %.2f > 2)",
-      name.c_str(), modes[mode], flipped.Rmse);
-    Check(flipped.Rmse > 2.0, text);
+    const etf_test::ImageDifference same =
+      etf_test::CompareImages(grab->GetOutput(), png->GetOutput(), 3, BadPixelLevels);
+    const etf_test::ImageDifference flipped =
+      etf_test::CompareImages(grab->GetOutput(), png->GetOutput(), 3, BadPixelLevels, true);
+    std::printf("%s %s: RMSE %.3f <= 2 levels, %.4f%% pixels off by > 24 (<= 0.5%%); the flipped "
+                "baseline fails (RMSE %.2f > 2)\n",
+      name.c_str(), modes[mode], same.Rmse, 100.0 * same.FractionOver, flipped.Rmse);
+    ETF_CHECK(same.Valid && same.Rmse <= 2.0 && same.FractionOver <= 0.005);
+    ETF_CHECK(flipped.Valid && flipped.Rmse > 2.0);
   }
 
   // Empty-space skipping on real data: the image without it is the same.
@@ -194,14 +140,12 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  const Difference skipping = Compare(grab->GetOutput(), analyticImage, false);
-  char text[300];
-  std::snprintf(text, sizeof(text),
-    "%s: skipping off vs on RMSE %.3f <= 0.5 levels, %d of %d blocks active", name.c_str(),
-    skipping.Rmse, active, counts[0] * counts[1] * counts[2]);
-  Check(skipping.Rmse <= 0.5 && skipping.FractionOver == 0.0 &&
-      active < counts[0] * counts[1] * counts[2],
-    text);
+  const etf_test::ImageDifference skipping =
+    etf_test::CompareImages(grab->GetOutput(), analyticImage, 3, BadPixelLevels);
+  std::printf("%s: skipping off vs on RMSE %.3f <= 0.5 levels, %d of %d blocks active\n",
+    name.c_str(), skipping.Rmse, active, counts[0] * counts[1] * counts[2]);
+  ETF_CHECK(skipping.Valid && skipping.Rmse <= 0.5 && skipping.FractionOver == 0.0);
+  ETF_CHECK(active < counts[0] * counts[1] * counts[2]);
 }
 } // namespace
 
@@ -215,6 +159,5 @@ int main(int argc, char* argv[])
   const bool update = env && std::string(env) == "1";
   RenderDataset(dataDir, baselineDir, "engine", "engine_ct.nhdr", etfDir + "/engine_etfs.json", update);
   RenderDataset(dataDir, baselineDir, "tooth", "tooth_ct.nhdr", etfDir + "/tooth_etfs.json", update);
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? 0 : 1;
+  return ETF_TEST_RESULT();
 }

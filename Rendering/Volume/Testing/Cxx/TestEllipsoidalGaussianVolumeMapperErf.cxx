@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <random>
 
+#include "etfTestUtilities.h"
+
 namespace glsl
 {
 using std::abs;
@@ -21,15 +23,11 @@ using std::sqrt;
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const char* what, double value, double bound)
+// value <= bound (NaN fails), printed either way.
+void CheckBelow(const char* what, double value, double bound)
 {
-  std::printf("%s: %s = %.3e (bound %.3e)\n", ok ? "ok  " : "FAIL", what, value, bound);
-  if (!ok)
-  {
-    ++Failures;
-  }
+  std::printf("%s = %.3e (bound %.3e)\n", what, value, bound);
+  ETF_CHECK(value <= bound);
 }
 
 // Independent reference: composite Gauss-Legendre (8 points, 256 panels) in double.
@@ -73,7 +71,7 @@ int main()
     }
   }
   std::printf("max |erf error| at x = %.4f\n", erfAt);
-  Check(erfError < 2.5e-7, "max |etf_erf(x) - erf(x)| over [-8, 8] in float", erfError, 2.5e-7);
+  CheckBelow("max |etf_erf(x) - erf(x)| over [-8, 8] in float", erfError, 2.5e-7);
 
   // erfc(x) = scaledErfc(x) exp(-x^2), x >= 0: the form the segment integral uses.
   double erfcError = 0.0;
@@ -84,8 +82,7 @@ int main()
       std::erfc(static_cast<double>(x)));
     erfcError = std::max(erfcError, e);
   }
-  Check(erfcError < 4e-7, "max |scaledErfcTimesExp(x, -x^2) - erfc(x)| over [0, 8] in float",
-    erfcError, 4e-7);
+  CheckBelow("max |scaledErfcTimesExp(x, -x^2) - erfc(x)| over [0, 8] in float", erfcError, 4e-7);
 
   // 2. The unit segment integral on random segments (long, short, far, near).
   std::mt19937 random(7);
@@ -115,9 +112,8 @@ int main()
     const double ad[2] = { af[0], af[1] }, bd[2] = { bf[0], bf[1] };
     integralError = std::max(integralError, std::fabs(value - ReferenceIntegral(ad, bd)));
   }
-  Check(integralError < 1e-6, "max |unit segment integral error| (float vs double)",
-    integralError, 1e-6);
-  Check(finite && nonNegative, "all integrals finite and >= 0", finite && nonNegative ? 0 : 1, 0);
+  CheckBelow("max |unit segment integral error| (float vs double)", integralError, 1e-6);
+  ETF_CHECK(finite && nonNegative); // all integrals finite and >= 0
 
   // 3. Degenerate and extreme input never gives NaN or Inf.
   const float cases[][4] = { { 0, 0, 0, 0 }, { 1e-20f, 0, 0, 0 }, { 1e6f, 1e6f, -1e6f, -1e6f },
@@ -128,14 +124,11 @@ int main()
     const float v = glsl::etf_unitSegmentIntegralAnalytic(c[0], c[1], c[2], c[3]);
     extremeFinite = extremeFinite && std::isfinite(v) && v >= 0.0f && v <= 1.0f + 1e-6f;
   }
-  Check(extremeFinite, "extreme segments finite, in [0, 1]", extremeFinite ? 0 : 1, 0);
+  ETF_CHECK(extremeFinite); // extreme segments finite, in [0, 1]
 
   // 4. A segment through the centre: exact value sqrt(2 pi) (Phi(6) - Phi(-6)) / 12.
   const float through = glsl::etf_unitSegmentIntegralAnalytic(-6.0f, 0.0f, 6.0f, 0.0f);
   const double expected = std::sqrt(2.0 * M_PI) * std::erf(6.0 / std::sqrt(2.0)) / 12.0;
-  Check(std::fabs(through - expected) < 1e-6, "segment (-6,0)-(6,0) vs closed form",
-    std::fabs(through - expected), 1e-6);
-
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? 0 : 1;
+  CheckBelow("segment (-6,0)-(6,0) vs closed form", std::fabs(through - expected), 1e-6);
+  return ETF_TEST_RESULT();
 }
