@@ -61,8 +61,7 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   vtkNew<vtkETFJSONReader> jsonReader;
   jsonReader->SetFileName(etfFile.c_str());
   const bool loaded = jsonReader->ReadInto(functions);
-  std::printf("%s: %d ETFs loaded from %s
-", name.c_str(), functions->GetNumberOfFunctions(),
+  std::printf("%s: %d ETFs loaded from %s\n", name.c_str(), functions->GetNumberOfFunctions(),
     etfFile.c_str());
   ETF_CHECK(loaded && functions->GetNumberOfFunctions() > 0);
   if (!loaded)
