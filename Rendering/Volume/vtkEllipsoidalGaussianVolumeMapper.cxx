@@ -138,11 +138,9 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
     this->TransferFunction = functions;
     if (functions)
     {
+      // The set forwards its feature space's edits as its own ModifiedEvent.
       this->FunctionsObserverTag =
         functions->AddObserver(vtkCommand::ModifiedEvent, this->ModifiedForwarder);
-      this->ObservedSpace = functions->GetFeatureSpace();
-      this->SpaceObserverTag =
-        this->ObservedSpace->AddObserver(vtkCommand::ModifiedEvent, this->ModifiedForwarder);
     }
   }
 };
