@@ -32,6 +32,15 @@ add_test(NAME Testing.InstallTree
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake")
 set_tests_properties(Testing.InstallTree PROPERTIES LABELS "Testing;install" TIMEOUT 900)
 
+# The README's first Python example, run as written, against a baseline.
+if (VTKETF_WRAP_PYTHON)
+  add_test(NAME Testing.Python.TestReadmeExample
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestReadmeExample.py")
+  set_tests_properties(Testing.Python.TestReadmeExample PROPERTIES LABELS "Testing;python;rendering"
+    FAIL_REGULAR_EXPRESSION "${VTKETF_TEST_FAIL_REGEX}"
+    ENVIRONMENT "PYTHONPATH=${VTKETF_PYTHONPATH}")
+endif ()
+
 # The README's main job, end to end (renders: needs a display or EGL).
 if (NOT TARGET etf-explore)
   return ()
