@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Installs what the project needs on Debian 12 (as root, or through sudo).
 # Tests and the main job need the first list; the benchmarks' plots and the
-# scikit-learn comparison need the second (ETF_BENCHMARK_DEPENDENCIES=1).
+# scikit-learn comparison need the second (ETF_BENCHMARK_DEPENDENCIES=1); the
+# sanitizer and fuzzer builds need clang and its runtimes
+# (ETF_SANITIZER_DEPENDENCIES=1).
 set -euo pipefail
 packages=(build-essential cmake libvtk9-dev python3-vtk9 libeigen3-dev
   xvfb xauth mesa-utils libgl1-mesa-dri libegl-dev libegl-mesa0 python3-numpy)
 if [ "${ETF_BENCHMARK_DEPENDENCIES:-0}" = 1 ]; then
   packages+=(python3-sklearn python3-matplotlib)
+fi
+if [ "${ETF_SANITIZER_DEPENDENCIES:-0}" = 1 ]; then
+  packages+=(clang libclang-rt-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -10,6 +10,7 @@
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ETF_SANITIZER_DEPENDENCIES=1 bash "$root/Scripts/install-dependencies.sh"
 build="${VTKETF_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 cc="$(command -v clang || command -v clang-14 || true)"

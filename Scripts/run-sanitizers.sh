@@ -12,17 +12,13 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${ETF_SANITIZER_BUILD_DIR:-$top/build-asan}
 compiler=${ETF_SANITIZER_COMPILER:-clang}
-bash "$top/Scripts/install-dependencies.sh"
+ETF_SANITIZER_DEPENDENCIES=1 bash "$top/Scripts/install-dependencies.sh"
 
 sanitizers="address,undefined"
 if [ "$compiler" = clang ]; then
   # clang only: NaN or out-of-range floats cast to integers (UB that gcc does not check).
   sanitizers="$sanitizers,float-cast-overflow"
   cc=clang; cxx=clang++
-  if ! command -v clang++ >/dev/null; then
-    sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang libclang-rt-dev
-  fi
 else
   cc=gcc; cxx=g++
 fi
@@ -36,6 +32,7 @@ cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 # Only what the non-OpenGL tests need: the sanitized build is slow on 2 cores.
 labels='^(Core|CommonTransferFunction|IOJSON|FiltersHistogram|FiltersMixture)$'
+# (The fuzzer's harness is built by Scripts/run-fuzzer.sh, not here.)
 targets=$(cd "$build" && ctest -N -L "$labels" | sed -n 's/^ *Test *#[0-9]*: [A-Za-z]*\.\(Cxx\.\)\{0,1\}//p' | grep -v '^Python\.' | sort -u)
 cmake --build "$build" -j "$(nproc)" --target $targets
 cd "$build"
