@@ -11,6 +11,7 @@
 // Writes <out>/foundation.csv, <out>/engine_features.npy (float32, N x 2, all
 // voxels), <out>/engine_histogram.csv and <out>/engine_mixtures.csv.
 #include "vtkETFFeatureHistogram.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkGMMHistogramFilter.h"
 
 #include "vtkDataArray.h"
@@ -272,6 +273,40 @@ int main(int argc, char* argv[])
         (ok ? "" : " (none)"),
       ms, paperMulti[k - 3], "paper Table 1" });
     WriteMixture(mixtures, "multi-round", grown, ms, grown.MeanLogLikelihood(samples));
+  }
+
+  // (b') The bin weighting: time and log-likelihood per voxel of the fit for
+  // each, through the filter as a user runs it (default criterion, k <= 6),
+  // and how many of the components sit on air or its noise near (0, 0).
+  std::ofstream weightingCsv(outDir + "/engine_weighting.csv");
+  weightingCsv << "weighting,k,fit_ms,loglik_per_voxel,components_near_air,visible,test_ray_opacity\n";
+  std::cout << "\nweighting     k   fit ms   log-lik/voxel  near air  visible  test-ray opacity\n";
+  for (int weighting : { vtkGMMHistogramFilter::COUNTS, vtkGMMHistogramFilter::LOG_COUNTS })
+  {
+    vtkNew<vtkGMMHistogramFilter> fit;
+    fit->SetInputData(engine);
+    fit->SetBinWeighting(weighting);
+    fit->Update(); // the histogram (cached), then the timed refit alone
+    fit->SetSeed(2);
+    const double ms = Milliseconds([&] { fit->Update(); });
+    vtkEllipsoidalGaussianTransferFunction* set = fit->GetTransferFunction();
+    int nearAir = 0, visible = 0;
+    for (int j = 0; j < set->GetNumberOfFunctions(); ++j)
+    {
+      double c[2];
+      set->GetCenter(j, c);
+      nearAir += c[0] < 40.0 && c[1] < 40.0;
+      visible += set->GetVisibility(j);
+    }
+    std::cout << std::left << std::setw(12) << fit->GetBinWeightingAsString() << std::right
+              << std::setw(3) << set->GetNumberOfFunctions() << std::setw(9) << std::fixed
+              << std::setprecision(1) << ms << std::setw(16) << std::setprecision(3)
+              << fit->GetMeanLogLikelihood() << std::setw(10) << nearAir << std::setw(9) << visible
+              << std::setw(18) << std::setprecision(4) << fit->GetBackgroundRayOpacity() << "\n";
+    std::cout.unsetf(std::ios::fixed);
+    weightingCsv << fit->GetBinWeightingAsString() << "," << set->GetNumberOfFunctions() << "," << ms
+                 << "," << fit->GetMeanLogLikelihood() << "," << nearAir << "," << visible << ","
+                 << fit->GetBackgroundRayOpacity() << "\n";
   }
 
   // (c) Features and histogram geometry for benchmark_sklearn.py.
