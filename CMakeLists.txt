@@ -58,6 +58,10 @@ if (TARGET OpenGL::EGL AND VTK_VERSION VERSION_LESS 9.4)
 endif ()
 option(VTKETF_BUILD_HEADLESS "Build vtkEGLHeadlessRenderWindow (VTK < 9.4 with EGL)"
   ${vtketf_headless_default})
+if (VTKETF_BUILD_HEADLESS AND NOT (TARGET OpenGL::EGL AND VTK_VERSION VERSION_LESS 9.4))
+  message(FATAL_ERROR "VTKETF_BUILD_HEADLESS needs libEGL (OpenGL::EGL) and a VTK older than "
+    "9.4 (this is ${VTK_VERSION}; 9.4 renders headless through EGL by itself): turn it OFF.")
+endif ()
 
 # Plain C++ maths, no VTK: EM, greedy EM, ETF algebra, the segment integral.
 add_subdirectory(Core)

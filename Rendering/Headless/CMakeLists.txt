@@ -3,5 +3,6 @@ set(classes
 
 vtk_module_add_module(vtketf::ETFRenderingHeadless
   CLASSES ${classes})
+# Only this module links libEGL (the top level builds it only when
+# OpenGL::EGL exists); the mapper library does not.
 vtk_module_link(vtketf::ETFRenderingHeadless PRIVATE OpenGL::EGL)
-vtk_module_definitions(vtketf::ETFRenderingHeadless PRIVATE ETF_HAVE_EGL=1)

@@ -4,10 +4,8 @@
 #include "vtkObjectFactory.h"
 #include "vtk_glew.h"
 
-#ifdef ETF_HAVE_EGL
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-#endif
 
 #include <cstdio>
 #include <cstring>
@@ -20,8 +18,6 @@ vtkStandardNewMacro(vtkEGLHeadlessRenderWindow);
 
 namespace
 {
-#ifdef ETF_HAVE_EGL
-
 #ifndef EGL_PLATFORM_SURFACELESS_MESA
 #define EGL_PLATFORM_SURFACELESS_MESA 0x31DD
 #endif
@@ -310,7 +306,6 @@ bool connect(int deviceIndex, EGLConnection& connection, std::string& report)
   }
   return false;
 }
-#endif // ETF_HAVE_EGL
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -336,7 +331,6 @@ vtkEGLHeadlessRenderWindow::~vtkEGLHeadlessRenderWindow()
 //------------------------------------------------------------------------------
 bool vtkEGLHeadlessRenderWindow::IsEGLUsable()
 {
-#ifdef ETF_HAVE_EGL
   // Keep whatever context the caller has current.
   EGLDisplay previousDisplay = eglGetCurrentDisplay();
   EGLContext previousContext = eglGetCurrentContext();
@@ -351,9 +345,6 @@ bool vtkEGLHeadlessRenderWindow::IsEGLUsable()
     eglMakeCurrent(previousDisplay, previousDraw, previousRead, previousContext);
   }
   return usable;
-#else
-  return false;
-#endif
 }
 
 //------------------------------------------------------------------------------
@@ -368,7 +359,6 @@ bool vtkEGLHeadlessRenderWindow::CreateEGLContext()
   {
     return false; // reported once already
   }
-#ifdef ETF_HAVE_EGL
   EGLConnection connection;
   std::string report;
   if (connect(this->DeviceIndex, connection, report))
@@ -381,9 +371,6 @@ bool vtkEGLHeadlessRenderWindow::CreateEGLContext()
     return true;
   }
   this->EGLStatus = "EGL unusable: " + report;
-#else
-  this->EGLStatus = "EGL unusable: built without EGL (install libegl-dev and reconfigure)";
-#endif
   this->CreationFailed = true;
   vtkErrorMacro(<< "Cannot render headless: " << this->EGLStatus);
   return false;
@@ -392,13 +379,11 @@ bool vtkEGLHeadlessRenderWindow::CreateEGLContext()
 //------------------------------------------------------------------------------
 void vtkEGLHeadlessRenderWindow::DestroyEGLContext()
 {
-#ifdef ETF_HAVE_EGL
   EGLConnection connection;
   connection.Display = this->Display;
   connection.Context = this->Context;
   connection.Surface = this->Surface ? this->Surface : EGL_NO_SURFACE;
   destroyConnection(connection);
-#endif
   this->Display = nullptr;
   this->Context = nullptr;
   this->Surface = nullptr;
@@ -427,7 +412,6 @@ void vtkEGLHeadlessRenderWindow::Render()
 //------------------------------------------------------------------------------
 void vtkEGLHeadlessRenderWindow::MakeCurrent()
 {
-#ifdef ETF_HAVE_EGL
   if (this->Context && eglGetCurrentContext() != this->Context)
   {
     EGLSurface surface = this->Surface ? this->Surface : EGL_NO_SURFACE;
@@ -436,28 +420,21 @@ void vtkEGLHeadlessRenderWindow::MakeCurrent()
       vtkErrorMacro(<< "eglMakeCurrent failed: " << eglErrorText());
     }
   }
-#endif
 }
 
 //------------------------------------------------------------------------------
 void vtkEGLHeadlessRenderWindow::ReleaseCurrent()
 {
-#ifdef ETF_HAVE_EGL
   if (this->Context && eglGetCurrentContext() == this->Context)
   {
     eglMakeCurrent(this->Display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
-#endif
 }
 
 //------------------------------------------------------------------------------
 bool vtkEGLHeadlessRenderWindow::IsCurrent()
 {
-#ifdef ETF_HAVE_EGL
   return this->Context && eglGetCurrentContext() == this->Context;
-#else
-  return false;
-#endif
 }
 
 //------------------------------------------------------------------------------

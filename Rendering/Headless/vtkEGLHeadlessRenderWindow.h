@@ -16,9 +16,12 @@
  * current surfaceless when EGL_KHR_surfaceless_context is offered, otherwise
  * with a 1x1 pbuffer.
  *
- * When EGL cannot be used (no libEGL at build time, no EGL device, no
- * OpenGL 3.2 context) Render() reports it once with vtkErrorMacro and draws
- * nothing. IsEGLUsable() probes the same path without reporting errors.
+ * The module (vtketf::ETFRenderingHeadless) is built only where it is needed
+ * and possible: VTK older than 9.4 (9.4 selects EGL at run time itself and
+ * replaced GLEW by glad) and libEGL found at configure time. When EGL cannot
+ * be used at run time (no EGL vendor, device or display, no OpenGL 3.2
+ * context) Render() reports it once with vtkErrorMacro and draws nothing.
+ * IsEGLUsable() probes the same path without reporting errors.
  *
  * Not supported: interactors that need a window system (the default
  * vtkRenderWindowInteractor on Linux is the X one, which crashes without an

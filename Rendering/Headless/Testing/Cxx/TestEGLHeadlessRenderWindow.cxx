@@ -6,8 +6,9 @@
 // flat colour, and the background in the corners. Fails if nothing is drawn.
 //
 // DISPLAY is removed first, so the test proves that no X connection is used.
-// Returns 0 with a message only when EGL is genuinely unusable on the machine
-// (ETF_REQUIRE_EGL=1 turns that into a failure).
+// When EGL cannot be initialised on the machine (no EGL vendor, device or
+// display) it returns VTK's skip code 125, which CTest reports as skipped,
+// not passed (ETF_REQUIRE_EGL=1 turns that into a failure).
 
 #include "vtkEGLHeadlessRenderWindow.h"
 
@@ -30,6 +31,8 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "etfTestUtilities.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +41,10 @@
 
 namespace
 {
+// The exit code of a skipped test in VTK's test drivers (SKIP_RETURN_CODE of
+// vtketf_add_cxx_tests).
+constexpr int SkipReturnCode = 125;
+
 const int Width = 200;
 const int Height = 100; // left half: volume, right half: sphere
 const double Background[3] = { 0.1, 0.2, 0.3 };
@@ -45,17 +52,6 @@ const double SphereColor[3] = { 0.9, 0.6, 0.1 };
 const double VolumeColor[3] = { 0.2, 0.9, 0.3 };
 const double VolumeOpacity = 0.05; // per unit sample distance (one voxel)
 const int VolumeSide = 32;         // voxels per side, unit spacing
-
-int Failures = 0;
-
-void check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures;
-  }
-}
 
 /// A uniform cube of value 100: along the central ray the colour is then the
 /// closed-form emission-absorption of a slab of constant opacity.
@@ -170,8 +166,8 @@ int TestEGLHeadlessRenderWindow(int, char*[])
   if (!vtkEGLHeadlessRenderWindow::IsEGLUsable())
   {
     const char* require = std::getenv("ETF_REQUIRE_EGL");
-    std::cout << "EGL is not usable on this machine (no libEGL device or display): skipped\n";
-    return (require && std::string(require) == "1") ? EXIT_FAILURE : EXIT_SUCCESS;
+    std::cout << "EGL is not usable on this machine (no EGL vendor, device or display): skipped\n";
+    return (require && std::string(require) == "1") ? EXIT_FAILURE : SkipReturnCode;
   }
 
   vtkNew<vtkEGLHeadlessRenderWindow> window;
@@ -207,8 +203,8 @@ int TestEGLHeadlessRenderWindow(int, char*[])
   const double secondFrame = seconds();
   std::printf("EGL: %s\n", window->GetEGLStatus());
   std::printf("first frame %.3f s, second frame %.3f s\n", firstFrame, secondFrame);
-  check(window->HasEGLContext(), "the window holds an EGL context");
-  check(std::getenv("DISPLAY") == nullptr, "DISPLAY stays unset");
+  ETF_CHECK(window->HasEGLContext()); // the window holds an EGL context
+  ETF_CHECK(std::getenv("DISPLAY") == nullptr); // DISPLAY stays unset
 
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -218,7 +214,7 @@ int TestEGLHeadlessRenderWindow(int, char*[])
   vtkImageData* image = grab->GetOutput();
   int dims[3];
   image->GetDimensions(dims);
-  check(dims[0] == Width && dims[1] == Height, "read-back image has the window's size");
+  ETF_CHECK(dims[0] == Width && dims[1] == Height); // read-back image has the window's size
   if (dims[0] != Width || dims[1] != Height)
   {
     return EXIT_FAILURE;
@@ -249,24 +245,21 @@ int TestEGLHeadlessRenderWindow(int, char*[])
 
   // 8-bit rounding and the ray caster's jittered, discrete sampling: a few
   // levels; drawing nothing would leave the background (off by > 60 levels).
-  check(pixelNear(volumeCentre, slab, 6.0), "volume centre = closed-form slab colour");
-  check(pixelNear(sphereCentre, sphere, 2.0), "sphere centre = its flat colour");
-  check(pixelNear(pixel(0, 0), background, 1.0), "bottom-left corner is background");
-  check(pixelNear(pixel(Width - 1, Height - 1), background, 1.0), "top-right corner is background");
-  check(pixelNear(pixel(Width / 4, 2), background, 1.0), "below the cube is background");
+  ETF_CHECK(pixelNear(volumeCentre, slab, 6.0)); // volume centre = closed-form slab colour
+  ETF_CHECK(pixelNear(sphereCentre, sphere, 2.0)); // sphere centre = its flat colour
+  ETF_CHECK(pixelNear(pixel(0, 0), background, 1.0)); // bottom-left corner is background
+  ETF_CHECK(pixelNear(pixel(Width - 1, Height - 1), background, 1.0)); // top-right: background
+  ETF_CHECK(pixelNear(pixel(Width / 4, 2), background, 1.0)); // below the cube is background
 
   // The same pixels through GetRGBAPixelData (the float path).
   float* rgba = window->GetRGBAPixelData(0, 0, Width - 1, Height - 1, 1);
   const float* centre = rgba + 4 * ((Height / 2) * Width + 3 * Width / 4);
-  check(std::fabs(centre[0] - SphereColor[0]) < 0.01 && std::fabs(centre[1] - SphereColor[1]) < 0.01,
-    "GetRGBAPixelData sees the sphere");
+  // GetRGBAPixelData sees the sphere.
+  ETF_CHECK_NEAR(centre[0], SphereColor[0], 0.01);
+  ETF_CHECK_NEAR(centre[1], SphereColor[1], 0.01);
   delete[] rgba;
 
-  if (Failures == 0)
-  {
-    std::cout << "PASSED\n";
-  }
-  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return ETF_TEST_RESULT();
 }
 
 int main(int argc, char* argv[])
