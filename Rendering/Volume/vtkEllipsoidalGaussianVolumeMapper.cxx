@@ -203,6 +203,22 @@ vtkMTimeType vtkEllipsoidalGaussianVolumeMapper::GetMTime()
 }
 
 //------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode(int mode)
+{
+  if (mode < ANALYTIC || mode > POINT_SAMPLED)
+  {
+    vtkErrorMacro(<< "SetIntegrationMode(" << mode << "): not ANALYTIC (0), NUMERICAL (1) or "
+                  << "POINT_SAMPLED (2); the mode stays " << this->GetIntegrationModeAsString());
+    return;
+  }
+  if (this->IntegrationMode != mode)
+  {
+    this->IntegrationMode = mode;
+    this->Modified(); // a shader change: the superclass rebuilds
+  }
+}
+
+//------------------------------------------------------------------------------
 const char* vtkEllipsoidalGaussianVolumeMapper::GetIntegrationModeAsString()
 {
   switch (this->IntegrationMode)

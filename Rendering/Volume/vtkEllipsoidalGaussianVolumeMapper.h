@@ -108,9 +108,9 @@ public:
    * integral with erf (Numerical Recipes' erfc, float); NUMERICAL: the same
    * segment formula with erf from a 1024-entry table over [-4, 4] (linear
    * interpolation); POINT_SAMPLED: the ETF sum at each sample. A change
-   * rebuilds the shader once.
+   * rebuilds the shader once; another value is an error and changes nothing.
    */
-  vtkSetClampMacro(IntegrationMode, int, ANALYTIC, POINT_SAMPLED);
+  virtual void SetIntegrationMode(int mode);
   /** The integration mode: ANALYTIC, NUMERICAL or POINT_SAMPLED. */
   vtkGetMacro(IntegrationMode, int);
   /** Integrate each segment exactly (erf). */
@@ -130,8 +130,10 @@ public:
   vtkSetMacro(EmptySpaceSkipping, bool);
   /** Whether empty-space skipping is on. */
   vtkGetMacro(EmptySpaceSkipping, bool);
-  /** Turn empty-space skipping on or off. */
-  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  /** Turn empty-space skipping on. */
+  virtual void EmptySpaceSkippingOn() { this->SetEmptySpaceSkipping(true); }
+  /** Turn empty-space skipping off. */
+  virtual void EmptySpaceSkippingOff() { this->SetEmptySpaceSkipping(false); }
 
   /** The most ETFs drawn (the uniform array's size): 64. */
   static int GetMaximumNumberOfFunctions();
