@@ -1,9 +1,13 @@
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkEllipsoidalGaussianVolumeBlocks.h"
+#include "vtkUniforms.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <initializer_list>
 #include <sstream>
 
 namespace
@@ -13,6 +17,35 @@ bool ToFloat(double x, float& f)
 {
   f = static_cast<float>(x);
   return std::isfinite(f);
+}
+
+std::vector<float> MakeErfTable()
+{
+  const int n = vtkEllipsoidalGaussianVolumeFunctions::ErfTableSize;
+  const double range = vtkEllipsoidalGaussianVolumeFunctions::ErfTableRange;
+  std::vector<float> table(n);
+  for (int i = 0; i < n; ++i)
+  {
+    table[i] = static_cast<float>(std::erf(-range + 2.0 * range * i / (n - 1)));
+  }
+  return table;
+}
+
+// RemoveUniform bumps the uniform list's MTime even for a uniform that is not
+// there: remove only what is.
+void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> names)
+{
+  for (const char* name : names)
+  {
+    for (int i = 0; i < uniforms->GetNumberOfUniforms(); ++i)
+    {
+      if (!std::strcmp(uniforms->GetNthUniformName(i), name))
+      {
+        uniforms->RemoveUniform(name);
+        break;
+      }
+    }
+  }
 }
 } // namespace
 
@@ -96,6 +129,48 @@ bool vtkEllipsoidalGaussianVolumeFunctions::operator==(
     }
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeFunctions::SetUniforms(vtkUniforms* uniforms,
+  float texelCorrection, bool erfTable, const vtkEllipsoidalGaussianVolumeBlocks* blocks) const
+{
+  uniforms->SetUniformi("etf_count", this->GetCount());
+  uniforms->SetUniform4fv("etf_functions", 3 * MaximumFunctions, this->GetData());
+  uniforms->SetUniformf("etf_texelCorrection", texelCorrection);
+  if (erfTable)
+  {
+    static const std::vector<float> table = MakeErfTable();
+    uniforms->SetUniform4fv(
+      "etf_erfTable", ErfTableSize / 4, reinterpret_cast<const float(*)[4]>(table.data()));
+  }
+  else
+  {
+    RemoveUniforms(uniforms, { "etf_erfTable" });
+  }
+  if (blocks)
+  {
+    const std::vector<int>& words = blocks->GetActiveWords();
+    uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
+    int counts[3];
+    blocks->GetBlockCounts(counts);
+    const float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
+      static_cast<float>(counts[2]) };
+    uniforms->SetUniform3f("etf_blockCount", blockCount);
+    uniforms->SetUniformf("etf_blockSize", static_cast<float>(blocks->GetBlockSize()));
+  }
+  else
+  {
+    RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(bool erfTable, bool blocks)
+{
+  // etf_functions, etf_count, etf_texelCorrection; the table; words, counts, size.
+  return 4 * 3 * MaximumFunctions + 2 + (erfTable ? ErfTableSize : 0) +
+    (blocks ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0);
 }
 
 //------------------------------------------------------------------------------

@@ -14,6 +14,11 @@
  * once converted to float: a covariance of 1e-150, whose whitening is 1e75,
  * or a centre at 1e300 are not). Of those, the first MaximumFunctions by
  * index are packed; GetNumberOfEligible() says how many there were.
+ *
+ * SetUniforms() hands them, with the other ETF uniforms of the shader, to the
+ * volume's fragment custom uniforms (VTK declares every custom uniform in the
+ * shader, so the erf table and the block flags are held only by the variants
+ * that read them; they come and go with a mode switch, which rebuilds anyway).
  */
 #ifndef vtkEllipsoidalGaussianVolumeFunctions_h
 #define vtkEllipsoidalGaussianVolumeFunctions_h
@@ -22,6 +27,8 @@
 #include <vector> // For the arrays
 
 class vtkEllipsoidalGaussianTransferFunction;
+class vtkEllipsoidalGaussianVolumeBlocks;
+class vtkUniforms;
 
 class vtkEllipsoidalGaussianVolumeFunctions
 {
@@ -29,6 +36,9 @@ public:
   /** The uniform array's size in ETFs (ETF_MAX_FUNCTIONS in the shader). */
   static constexpr int MaximumFunctions = 64;
   static constexpr int FloatsPerFunction = 12;
+  /** NUMERICAL's erf table: ErfTableSize samples of erf over +-ErfTableRange. */
+  static constexpr int ErfTableSize = 1024;
+  static constexpr double ErfTableRange = 4.0;
 
   /** Packs the ETFs of functions for opacity unit distance unitDistance (> 0). */
   void Pack(vtkEllipsoidalGaussianTransferFunction* functions, double unitDistance);
@@ -58,6 +68,17 @@ public:
   {
     return !(*this == other);
   }
+
+  /**
+   * Sets etf_count, etf_functions and etf_texelCorrection on uniforms, the erf
+   * table when erfTable, the block flags of blocks when not null, and removes
+   * the optional ones not wanted (only those present: a removal bumps the
+   * uniform list's MTime, which rebuilds the shader).
+   */
+  void SetUniforms(vtkUniforms* uniforms, float texelCorrection, bool erfTable,
+    const vtkEllipsoidalGaussianVolumeBlocks* blocks) const;
+  /** Fragment uniform components SetUniforms() sets, tightly packed. */
+  static int GetNumberOfUniformComponents(bool erfTable, bool blocks);
 
   /** "0-3, 7, 9-12": a sorted list of indices in short form, for messages. */
   static std::string FormatIndices(const std::vector<int>& indices);

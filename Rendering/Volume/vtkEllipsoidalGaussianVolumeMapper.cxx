@@ -18,7 +18,6 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
 #include "vtkSmartPointer.h"
-#include "vtkUniforms.h"
 #include "vtkVolume.h"
 #include "vtkVolumeInputHelper.h"
 #include "vtkVolumeProperty.h"
@@ -26,58 +25,17 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
-#include <initializer_list>
 #include <vector>
 
 namespace
 {
 constexpr int MaximumFunctions = vtkEllipsoidalGaussianVolumeFunctions::MaximumFunctions;
-constexpr int ErfTableSize = 1024;
-constexpr double ErfTableRange = 4.0;
 // Total optical depth empty-space skipping may drop along a ray (1/256: at
 // most one 8-bit grey level of opacity or colour).
 constexpr double SkippingOpticalDepth = 1.0 / 256.0;
 // GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, and what VTK's own uniforms may take.
 constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
 constexpr int UniformReserve = 512;
-
-std::vector<float> MakeErfTable()
-{
-  std::vector<float> table(ErfTableSize);
-  for (int i = 0; i < ErfTableSize; ++i)
-  {
-    double x = -ErfTableRange + 2.0 * ErfTableRange * i / (ErfTableSize - 1);
-    table[i] = static_cast<float>(std::erf(x));
-  }
-  return table;
-}
-
-bool HasUniform(vtkUniforms* uniforms, const char* name)
-{
-  for (int i = 0; i < uniforms->GetNumberOfUniforms(); ++i)
-  {
-    if (!std::strcmp(uniforms->GetNthUniformName(i), name))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-// RemoveUniform bumps the uniform list's MTime (a shader rebuild) even for a
-// uniform that is not there: remove only what is.
-void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> names)
-{
-  for (const char* name : names)
-  {
-    if (HasUniform(uniforms, name))
-    {
-      uniforms->RemoveUniform(name);
-    }
-  }
-}
 } // namespace
 
 struct vtkEllipsoidalGaussianVolumeMapper::Internals
@@ -104,7 +62,6 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
-  std::vector<float> ErfTable = MakeErfTable();
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
   int UniformComponents = 0;
@@ -286,10 +243,8 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
-  // etf_functions, etf_count, etf_texelCorrection; the erf table; the block
-  // words, counts and size.
-  return 4 * 3 * MaximumFunctions + 2 + (this->IntegrationMode == NUMERICAL ? ErfTableSize : 0) +
-    (this->EmptySpaceSkipping ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0);
+  return vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(
+    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping);
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetMaximumFragmentUniformComponents()
@@ -369,8 +324,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.Components[1] = components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
   configuration.MaximumFunctions = MaximumFunctions;
-  configuration.ErfTableSize = ErfTableSize;
-  configuration.ErfTableRange = ErfTableRange;
+  configuration.ErfTableSize = vtkEllipsoidalGaussianVolumeFunctions::ErfTableSize;
+  configuration.ErfTableRange = vtkEllipsoidalGaussianVolumeFunctions::ErfTableRange;
   impl.Shader.SetConfiguration(configuration);
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::string warnings, error;
@@ -453,37 +408,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     ++this->NumberOfBlockUpdates;
   }
 
-  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
-  uniforms->SetUniformi("etf_count", impl.Functions.GetCount());
-  uniforms->SetUniform4fv("etf_functions", 3 * MaximumFunctions, impl.Functions.GetData());
-  uniforms->SetUniformf(
-    "etf_texelCorrection", vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(scalars->GetDataType()));
-  // Every custom uniform is declared in the shader, so the erf table and the
-  // block flags are held only by the variants that read them. They come and
-  // go with a mode switch, which rebuilds the shader anyway.
-  if (this->IntegrationMode == NUMERICAL)
-  {
-    uniforms->SetUniform4fv("etf_erfTable", ErfTableSize / 4,
-      reinterpret_cast<const float(*)[4]>(impl.ErfTable.data()));
-  }
-  else
-  {
-    RemoveUniforms(uniforms, { "etf_erfTable" });
-  }
-  if (this->EmptySpaceSkipping)
-  {
-    const std::vector<int>& words = impl.Blocks.GetActiveWords();
-    uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
-    const int* counts = impl.Blocks.GetBlockCounts();
-    const float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
-      static_cast<float>(counts[2]) };
-    uniforms->SetUniform3f("etf_blockCount", blockCount);
-    uniforms->SetUniformf("etf_blockSize", static_cast<float>(impl.Blocks.GetBlockSize()));
-  }
-  else
-  {
-    RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
-  }
+  impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
+    vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(scalars->GetDataType()),
+    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping ? &impl.Blocks : nullptr);
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader
   // property it last saw: when this render draws another volume, rebuild (the
