@@ -272,8 +272,13 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
   if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
-    vtkWarningMacro(<< "Blend mode " << this->GetBlendMode()
-                    << " is not supported: ETFs are composited front to back "
+    static const char* const names[] = { "COMPOSITE_BLEND", "MAXIMUM_INTENSITY_BLEND",
+      "MINIMUM_INTENSITY_BLEND", "AVERAGE_INTENSITY_BLEND", "ADDITIVE_BLEND", "ISOSURFACE_BLEND",
+      "SLICE_BLEND" };
+    const int mode = this->GetBlendMode();
+    vtkWarningMacro(<< "Blend mode " << mode << " ("
+                    << (mode >= 0 && mode < 7 ? names[mode] : "unknown")
+                    << ") is not supported: ETFs are composited front to back "
                        "(COMPOSITE_BLEND) only; nothing is drawn.");
     return false;
   }

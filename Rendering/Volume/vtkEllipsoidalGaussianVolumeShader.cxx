@@ -36,6 +36,11 @@ const std::vector<std::string>& vtkEllipsoidalGaussianVolumeShader::GetOwnedTags
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c)
 {
+  if (!this->Code.empty() && c == this->Current)
+  {
+    return;
+  }
+  this->Current = c;
   std::ostringstream declarations;
   declarations << "//VTK::Shading::Dec\n"
                << "#define ETF_F(x) x\n"

@@ -51,12 +51,20 @@ public:
     int MaximumFunctions = 64;
     int ErfTableSize = 1024;
     double ErfTableRange = 4.0;
+
+    bool operator==(const Configuration& o) const
+    {
+      return this->IntegrationMode == o.IntegrationMode && this->TwoFields == o.TwoFields &&
+        this->Components[0] == o.Components[0] && this->Components[1] == o.Components[1] &&
+        this->Skipping == o.Skipping && this->MaximumFunctions == o.MaximumFunctions &&
+        this->ErfTableSize == o.ErfTableSize && this->ErfTableRange == o.ErfTableRange;
+    }
   };
 
   /** The tags the mapper replaces (replaceFirst = true), in a fixed order. */
   static const std::vector<std::string>& GetOwnedTags();
 
-  /** Sets the replacement code of every owned tag for a configuration. */
+  /** Sets the replacement code of every owned tag for a configuration (kept when unchanged). */
   void SetConfiguration(const Configuration& configuration);
 
   /** The replacement of an owned tag for the current configuration ("" for others). */
@@ -82,6 +90,7 @@ private:
   PropertyState& StateOf(vtkShaderProperty* property);
   bool Check(vtkShaderProperty* property, PropertyState& state, std::string& warnings);
 
+  Configuration Current;
   std::vector<std::string> Code; // per owned tag
   std::vector<PropertyState> States;
 };
