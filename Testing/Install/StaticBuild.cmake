@@ -8,9 +8,15 @@ execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${BINARY_DIR}"
 if (NOT result EQUAL 0)
   message(FATAL_ERROR "static configure failed:\n${output}${errors}")
 endif ()
-set(targets TestBoxBound TestEllipseAlgebra TestExpectationMaximization TestFeatureHistogram TestGreedyMixtureFitter
-  TestPerceptualColors TestReferenceIntegrator TestSegmentIntegral ETFCommonTransferFunction
-  ETFFiltersHistogram ETFFiltersMixture)
+# Every Core test the configured tree knows (Core.<program>), and three modules.
+execute_process(COMMAND "${CMAKE_CTEST_COMMAND}" -N -L "^core$" WORKING_DIRECTORY "${BINARY_DIR}"
+  OUTPUT_VARIABLE listing)
+string(REGEX MATCHALL "Core\\.[A-Za-z0-9_]+" core_tests "${listing}")
+string(REPLACE "Core." "" targets "${core_tests}")
+if (NOT targets)
+  message(FATAL_ERROR "the static build lists no Core tests")
+endif ()
+list(APPEND targets ETFCommonTransferFunction ETFFiltersHistogram ETFFiltersMixture)
 execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target ${targets}
   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 if (NOT result EQUAL 0)
