@@ -3,14 +3,16 @@
 // VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table), over
 // sample distances 0.125 .. 2 voxels, on the Engine and the tooth (both shrunk by 2 to keep
 // llvmpipe and the reference fast); plus frame times for
-// k = 3..6 ETFs (analytic vs numerical), empty-space skipping on vs off, and
+// k = 3..6 ETFs (analytic vs numerical), 16 / 32 / 64 visible ETFs on a
+// synthetic 128^3 volume, empty-space skipping on vs off, and
 // the frame right after an ETF edit vs an ordinary frame.
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
-//                      [--skipping-only] [--function-count-only]
+//                      [--skipping-only] [--function-count-only] [--many-functions-only]
 //
 // Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
-// rendering_k.csv, rendering_skipping.csv, rendering_edit.csv into the output
+// rendering_k.csv, rendering_many_functions.csv, rendering_skipping.csv,
+// rendering_edit.csv into the output
 // directory; Benchmarks/plot_rendering.py draws the error-vs-time PNG.
 // Frame time: median over an orbit of views (azimuth steps of 360/views),
 // each a Render() followed by WaitForCompletion(). Errors: RMSE and maximum
@@ -33,11 +35,14 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "etfImageComparison.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -59,6 +64,7 @@ struct Options
   bool Quick = false;
   bool SkippingOnly = false; // only the skipping rows (quick before/after checks)
   bool FunctionCountOnly = false; // only the k = 3..6 rows (the paper's Table 1)
+  bool ManyFunctionsOnly = false; // only the 16 / 32 / 64 visible ETF rows
 };
 
 struct Errors
@@ -86,28 +92,18 @@ double Median(std::vector<double> v)
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// RMSE and maximum over all pixels and the four RGBA channels (the shared
+// comparison of Testing/Support).
 Errors Compare(vtkDataArray* gpu, vtkImageData* reference)
 {
-  vtkDataArray* truth = reference->GetPointData()->GetScalars();
-  Errors e;
-  double sum = 0.0;
-  const vtkIdType n = truth->GetNumberOfTuples();
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      const double d = gpu->GetComponent(p, c) - truth->GetComponent(p, c);
-      sum += d * d;
-      e.Maximum = std::max(e.Maximum, std::fabs(d));
-    }
-  }
-  e.Rmse = std::sqrt(sum / (4.0 * n));
-  return e;
+  const etf_test::ImageDifference d = etf_test::CompareWithImage(gpu, reference, 4);
+  return Errors{ d.Rmse, d.Maximum };
 }
 
 Errors Compare(vtkImageData* a, vtkImageData* b)
 {
-  return Compare(a->GetPointData()->GetScalars(), b);
+  const etf_test::ImageDifference d = etf_test::CompareImages(a, b, 4);
+  return Errors{ d.Rmse, d.Maximum };
 }
 
 vtkSmartPointer<vtkImageData> Load(const std::string& file, int shrinkFactor)
@@ -486,6 +482,100 @@ void FunctionCount(Bench& bench, const Dataset& d, std::ofstream& csv)
   }
 }
 
+// Frame time against the number of visible ETFs (16, 32, 64) on a synthetic
+// 128^3 uint8 radial ramp (value 255 at the centre, falling 3 per voxel), with
+// the ETFs spread along the value axis so that each one lights a shell; every
+// visible ETF is drawn up to GetMaximumNumberOfFunctions(). Each frame is
+// timed in wall-clock and in process CPU seconds (llvmpipe's threads
+// included): on a shared machine the CPU time is the steadier measure of the
+// work. The ramp is a sphere, so every view of the orbit costs the same; the
+// fastest and the median of three rounds, which interleave the counts, are
+// reported.
+void ManyFunctions(Bench& bench, std::ofstream& csv)
+{
+  const int n = 128;
+  Dataset d{ "ramp128", vtkSmartPointer<vtkImageData>::New(), nullptr, 1.0 };
+  d.Image->SetDimensions(n, n, n);
+  d.Image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* voxel = static_cast<unsigned char*>(d.Image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double c = 0.5 * (n - 1);
+        const double r = std::sqrt((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c));
+        *voxel++ = static_cast<unsigned char>(std::max(0.0, 255.0 - 3.0 * r));
+      }
+    }
+  }
+  bench.Use(d);
+  bench.Mapper->SetSampleDistance(0.5);
+  bench.Mapper->SetEmptySpaceSkipping(true);
+  const int counts[3] = { 16, 32, 64 };
+  const int modes[2] = { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC,
+    vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED };
+  std::vector<vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>> sets;
+  for (int count : counts)
+  {
+    sets.push_back(vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New());
+    for (int j = 0; j < count; ++j)
+    {
+      const double center[2] = { 255.0 * (j + 0.5) / count, 3.0 };
+      const double color[3] = { 0.5 + 0.5 * std::cos(j), 0.5 + 0.5 * std::sin(j), 0.6 };
+      sets.back()->AddFunctionFromRadii(center, 128.0 / count, 1.0, 0.0, 0.02, color);
+    }
+  }
+  std::vector<double> wall[3][2], cpu[3][2];
+  int drawn[3] = { 0, 0, 0 };
+  for (int round = 0; round < 3; ++round)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      bench.Mapper->SetTransferFunction(sets[c]);
+      for (int m = 0; m < 2; ++m)
+      {
+        bench.Mapper->SetIntegrationMode(modes[m]);
+        bench.View(0);
+        bench.Window->Render(); // shader build outside the timing
+        for (int v = 0; v < bench.Opt.Views; ++v)
+        {
+          bench.View(v);
+          const std::clock_t start = std::clock();
+          wall[c][m].push_back(bench.TimedRender());
+          cpu[c][m].push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
+        }
+      }
+      drawn[c] = bench.Mapper->GetNumberOfRenderedFunctions();
+    }
+  }
+  std::printf("\n%s: frame time vs visible ETFs (%d x %d, sample distance 0.5 voxel, uniform "
+              "array of %d ETFs), fastest / median of %d frames, wall and CPU seconds\n",
+    d.Name.c_str(), bench.Opt.ImageSize, bench.Opt.ImageSize,
+    vtkEllipsoidalGaussianVolumeMapper::GetMaximumNumberOfFunctions(), 3 * bench.Opt.Views);
+  std::printf("  %-5s %-6s %-17s %-17s %-17s %-17s\n", "ETFs", "drawn", "analytic wall",
+    "analytic CPU", "point wall", "point CPU");
+  for (int c = 0; c < 3; ++c)
+  {
+    csv << vtkEllipsoidalGaussianVolumeMapper::GetMaximumNumberOfFunctions() << "," << counts[c]
+        << "," << drawn[c];
+    std::printf("  %-5d %-6d", counts[c], drawn[c]);
+    for (int m = 0; m < 2; ++m)
+    {
+      for (std::vector<double>* times : { &wall[c][m], &cpu[c][m] })
+      {
+        const double fastest = *std::min_element(times->begin(), times->end());
+        const double median = Median(*times);
+        std::printf(" %7.4f / %-7.4f", fastest, median);
+        csv << "," << fastest << "," << median;
+      }
+    }
+    std::printf("\n");
+    csv << "\n";
+  }
+}
+
 void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
 {
   bench.Use(d);
@@ -503,12 +593,8 @@ void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
     bench.Window->Render();
     image[on] = bench.Pixels();
   }
-  double difference = 0.0;
-  for (vtkIdType i = 0; i < image[0]->GetNumberOfValues(); ++i)
-  {
-    difference = std::max(difference,
-      static_cast<double>(std::fabs(image[0]->GetValue(i) - image[1]->GetValue(i))));
-  }
+  const int n = bench.Opt.ImageSize;
+  const double difference = etf_test::ComparePixels(image[0], image[1], n, n, 4).Maximum;
   int counts[3];
   bench.Mapper->GetBlockCounts(counts);
   std::printf("\n%s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of %d blocks "
@@ -601,6 +687,10 @@ int main(int argc, char* argv[])
     {
       options.FunctionCountOnly = true;
     }
+    else if (arg == "--many-functions-only")
+    {
+      options.ManyFunctionsOnly = true;
+    }
     else if (arg == "--quick")
     {
       options.Quick = true;
@@ -654,6 +744,17 @@ int main(int argc, char* argv[])
     FunctionCount(bench, datasets[0], counts);
     return 0;
   }
+  const std::string manyHeader =
+    "uniform_array_functions,visible_functions,drawn_functions,analytic_wall_fastest_s,"
+    "analytic_wall_median_s,analytic_cpu_fastest_s,analytic_cpu_median_s,point_wall_fastest_s,"
+    "point_wall_median_s,point_cpu_fastest_s,point_cpu_median_s\n";
+  if (options.ManyFunctionsOnly)
+  {
+    std::ofstream many(out + "rendering_many_functions.csv");
+    many << manyHeader;
+    ManyFunctions(bench, many);
+    return 0;
+  }
   std::ofstream convergence(out + "rendering_convergence.csv");
   convergence << "dataset,max_step_voxels,tolerance,rmse_vs_finest,max_vs_finest,max_vs_half_step,time_s\n";
   ReferenceConvergence(bench, datasets[1], convergence);
@@ -675,6 +776,10 @@ int main(int argc, char* argv[])
   std::ofstream skipping(out + "rendering_skipping.csv");
   skipping << skippingHeader;
   SkippingRows(bench, datasets, skipping);
+
+  std::ofstream many(out + "rendering_many_functions.csv");
+  many << manyHeader;
+  ManyFunctions(bench, many);
 
   std::ofstream edits(out + "rendering_edit.csv");
   edits << "dataset,ordinary_frame_s,frame_after_edit_s\n";

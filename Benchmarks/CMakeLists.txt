@@ -14,4 +14,6 @@ target_link_libraries(BenchmarkRendering PRIVATE
   vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFRenderingReference vtketf::Core
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2)
+# The image comparison shared with the tests.
+target_include_directories(BenchmarkRendering PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 vtk_module_autoinit(TARGETS BenchmarkRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
