@@ -129,37 +129,25 @@ vtkSmartPointer<vtkImageData> Load(const std::string& file, int shrinkFactor)
   return image;
 }
 
-// The paper's automatic ETFs: greedy EM on the (value, |gradient|) histogram.
+// Automatic ETFs: greedy EM on the (value, |gradient|) histogram, k fixed.
+// paper: the paper's fit (voxel counts, opacity = weight, every ETF shown);
+// otherwise the library's defaults (log counts, background hidden by the
+// rule of Documentation/suggestions.md, the one rule every caller uses).
 vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> AutomaticFunctions(
-  vtkImageData* image, int k)
+  vtkImageData* image, int k, bool paper = false)
 {
   vtkNew<vtkGMMHistogramFilter> filter;
   filter->SetInputData(image);
   filter->SetMaximumNumberOfComponents(k);
   filter->SetComponentCountCriterionToFixed();
+  if (paper)
+  {
+    filter->SetBinWeightingToCounts();
+    filter->SuggestOpacitiesOff();
+  }
   filter->Update();
   auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
   functions->DeepCopy(filter->GetTransferFunction());
-  return functions;
-}
-
-// The set with every ETF centred on the lowest 5% of the value range hidden.
-vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> HideAir(
-  vtkEllipsoidalGaussianTransferFunction* all, vtkImageData* image)
-{
-  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
-  functions->DeepCopy(all);
-  double range[2];
-  image->GetPointData()->GetScalars()->GetRange(range, 0);
-  for (int j = 0; j < functions->GetNumberOfFunctions(); ++j)
-  {
-    double c[2];
-    functions->GetCenter(j, c);
-    if (c[0] < range[0] + 0.05 * (range[1] - range[0]))
-    {
-      functions->SetVisibility(j, false);
-    }
-  }
   return functions;
 }
 
@@ -469,7 +457,7 @@ void FunctionCount(Bench& bench, const Dataset& d, std::ofstream& csv)
   {
     // All k visible, air ones included: the paper's Table 1 measures the cost
     // of k ETFs, and hiding the air ones left only 1-2 to render.
-    auto functions = AutomaticFunctions(d.Image, k);
+    auto functions = AutomaticFunctions(d.Image, k, /*paper=*/true);
     bench.Mapper->SetTransferFunction(functions);
     double t[2];
     for (int mode = 0; mode < 2; ++mode)
@@ -615,7 +603,7 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   }
   Dataset withAir = datasets[0];
   withAir.Name = "engine-air-visible";
-  withAir.Functions = AutomaticFunctions(withAir.Image, 3);
+  withAir.Functions = AutomaticFunctions(withAir.Image, 3, /*paper=*/true);
   Skipping(bench, withAir, csv);
   // A set with blocks to skip: the baseline test's fitted Engine ETFs.
   std::ifstream json(bench.Opt.DataDirectory + "/../Rendering/Volume/Testing/Data/engine_etfs.json");
@@ -703,12 +691,10 @@ int main(int argc, char* argv[])
   std::vector<Dataset> datasets;
   {
     Dataset engine{ "engine", Load(options.DataDirectory + "/engine_ct.nhdr", 2), nullptr, 2.0 };
+    // The library's default suggestion: the ETFs it judges background start
+    // hidden (the paper's fit, every ETF shown, is measured for skipping too).
     engine.Functions = AutomaticFunctions(engine.Image, 3);
     datasets.push_back(engine);
-    // The automatic set puts ETFs on the air point mass (value ~0, 32% of the
-    // voxels), which fogs the whole box; the benchmark hides those, as a user
-    // would (the unhidden set is measured for skipping too).
-    datasets[0].Functions = HideAir(engine.Functions, engine.Image);
     // Shrunk by 2 as well: the CPU reference dominates the run time.
     Dataset tooth{ "tooth", Load(options.DataDirectory + "/tooth_ct.nhdr", 2), ToothFunctions(), 2.0 };
     datasets.push_back(tooth);
