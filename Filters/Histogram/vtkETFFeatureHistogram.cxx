@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <functional>
 #include <new>
 #include <string>
@@ -381,16 +382,28 @@ bool vtkETFFeatureHistogram::GetAutomaticRange(int axis) const
   return (axis == 0 || axis == 1) ? this->AutomaticRange[axis] : false;
 }
 
-void vtkETFFeatureHistogram::SetRange(int axis, double minimum, double maximum)
+std::string vtkETFFeatureHistogram::CheckRange(int axis, double minimum, double maximum)
 {
+  std::ostringstream why;
   if (axis != 0 && axis != 1)
   {
-    vtkErrorMacro("SetRange: axis must be 0 or 1, not " << axis << ".");
-    return;
+    why << "SetRange: axis must be 0 or 1, not " << axis << ".";
   }
-  if (!(std::isfinite(minimum) && std::isfinite(maximum) && maximum > minimum && std::isfinite(maximum - minimum)))
+  else if (!(std::isfinite(minimum) && std::isfinite(maximum) && maximum > minimum &&
+             std::isfinite(maximum - minimum)))
   {
-    vtkErrorMacro("SetRange: need finite minimum < maximum with a finite width, got " << minimum << ", " << maximum << ".");
+    why << "SetRange: need finite minimum < maximum with a finite width, got " << minimum << ", "
+        << maximum << ".";
+  }
+  return why.str();
+}
+
+void vtkETFFeatureHistogram::SetRange(int axis, double minimum, double maximum)
+{
+  const std::string why = CheckRange(axis, minimum, maximum);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
     return;
   }
   if (this->Range[axis][0] != minimum || this->Range[axis][1] != maximum || this->AutomaticRange[axis])

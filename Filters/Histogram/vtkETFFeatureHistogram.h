@@ -53,6 +53,8 @@
 #define vtkETFFeatureHistogram_h
 
 #include "vtkImageAlgorithm.h"
+
+#include <string> // For CheckRange
 #include "vtkSmartPointer.h"                 // For the feature spaces
 #include "vtketfFiltersHistogramModule.h" // For export macro
 
@@ -106,6 +108,13 @@ public:
    * vtkErrorMacro and nothing changes); turns AutomaticRange off for it.
    */
   void SetRange(int axis, double minimum, double maximum) VTK_EXPECTS(0 <= axis && axis < 2);
+#ifndef __VTK_WRAP__
+  /**
+   * Why SetRange(axis, minimum, maximum) would be refused ("" when it would
+   * be accepted); for filters that forward SetRange and report the error.
+   */
+  static std::string CheckRange(int axis, double minimum, double maximum);
+#endif
   /** The fixed range of an axis (used when AutomaticRange is off), as (min, max). */
   double* GetRange(int axis) VTK_SIZEHINT(2) VTK_EXPECTS(0 <= axis && axis < 2);
   /** The fixed range of an axis, copied into range. */

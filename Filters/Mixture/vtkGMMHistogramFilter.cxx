@@ -176,14 +176,10 @@ bool vtkGMMHistogramFilter::GetAutomaticRange(int axis)
 void vtkGMMHistogramFilter::SetRange(int axis, double minimum, double maximum)
 {
   // Checked here, so that the error is this filter's.
-  if (axis != 0 && axis != 1)
+  const std::string why = vtkETFFeatureHistogram::CheckRange(axis, minimum, maximum);
+  if (!why.empty())
   {
-    vtkErrorMacro("SetRange: axis must be 0 or 1, not " << axis << ".");
-    return;
-  }
-  if (!(std::isfinite(minimum) && std::isfinite(maximum) && maximum > minimum && std::isfinite(maximum - minimum)))
-  {
-    vtkErrorMacro("SetRange: need finite minimum < maximum with a finite width, got " << minimum << ", " << maximum << ".");
+    vtkErrorMacro(<< why);
     return;
   }
   Forward(this, this->Impl->Histogram, [=](vtkETFFeatureHistogram* h) { h->SetRange(axis, minimum, maximum); });
