@@ -4,6 +4,7 @@ set(classes
 
 # GLSL kept in files and embedded as C strings at build time.
 set(shader_files
+  shaders/etfLighting.glsl
   shaders/etfSegmentIntegral.glsl
   shaders/etfShadingDec.glsl
   shaders/etfShadingExit.glsl
@@ -30,12 +31,14 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeBlocks.cxx
     vtkEllipsoidalGaussianVolumeFunctions.cxx
     vtkEllipsoidalGaussianVolumeInput.cxx
+    vtkEllipsoidalGaussianVolumeLighting.cxx
     vtkEllipsoidalGaussianVolumeShader.cxx
     ${shader_sources}
   PRIVATE_HEADERS
     vtkEllipsoidalGaussianVolumeBlocks.h
     vtkEllipsoidalGaussianVolumeFunctions.h
     vtkEllipsoidalGaussianVolumeInput.h
+    vtkEllipsoidalGaussianVolumeLighting.h
     vtkEllipsoidalGaussianVolumeShader.h
     ${shader_headers})
 vtk_module_link(vtketf::ETFRenderingVolume PRIVATE vtketf::Core)

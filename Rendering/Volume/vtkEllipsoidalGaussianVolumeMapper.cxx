@@ -4,6 +4,7 @@
 #include "vtkEllipsoidalGaussianVolumeBlocks.h"
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
+#include "vtkEllipsoidalGaussianVolumeLighting.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
 
 #include "vtkCallbackCommand.h"
@@ -28,7 +29,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <initializer_list>
 #include <vector>
 
 namespace
@@ -68,7 +68,7 @@ bool HasUniform(vtkUniforms* uniforms, const char* name)
 
 // RemoveUniform bumps the uniform list's MTime (a shader rebuild) even for a
 // uniform that is not there: remove only what is.
-void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> names)
+void RemoveUniforms(vtkUniforms* uniforms, const std::vector<const char*>& names)
 {
   for (const char* name : names)
   {
@@ -100,6 +100,8 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
 
   vtkEllipsoidalGaussianVolumeShader Shader;
   vtkEllipsoidalGaussianVolumeInput Input;
+  vtkEllipsoidalGaussianVolumeLighting Lighting;
+  bool Shade = false; // the last render's volume was shaded
   vtkEllipsoidalGaussianVolumeFunctions Functions;
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
@@ -269,14 +271,20 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
   // etf_functions, etf_count, etf_texelCorrection; the erf table; the block
-  // words, counts and size.
+  // words, counts and size; the lighting uniforms of a shaded volume.
   return 4 * 3 * MaximumFunctions + 2 + (this->IntegrationMode == NUMERICAL ? ErfTableSize : 0) +
-    (this->EmptySpaceSkipping ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0);
+    (this->EmptySpaceSkipping ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0) +
+    (this->Impl->Shade ? vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents() : 0);
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetMaximumFragmentUniformComponents()
 {
   return this->Impl->UniformLimit;
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfShadingLights()
+{
+  return this->Impl->Shade ? this->Impl->Lighting.GetNumberOfLights() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -350,6 +358,11 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.Components[0] = components[0];
   configuration.Components[1] = components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
+  // Shading is a compile-time switch: toggling ShadeOn rebuilds once (so does
+  // any volume property change in the superclass).
+  impl.Shade = vol->GetProperty()->GetShade() != 0;
+  configuration.Shade = impl.Shade;
+  configuration.MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
   configuration.MaximumFunctions = MaximumFunctions;
   configuration.ErfTableSize = ErfTableSize;
   configuration.ErfTableRange = ErfTableRange;
@@ -466,6 +479,19 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   {
     RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
   }
+  if (impl.Shade)
+  {
+    std::string lightWarnings;
+    impl.Lighting.SetUniforms(ren, vol, input, scalars, components[0], uniforms, lightWarnings);
+    if (!lightWarnings.empty())
+    {
+      vtkWarningMacro(<< "Shading: " << lightWarnings);
+    }
+  }
+  else
+  {
+    RemoveUniforms(uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
+  }
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader
   // property it last saw: when this render draws another volume, rebuild (the
@@ -543,6 +569,8 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "TransferFunction: " << impl.TransferFunction.GetPointer() << "\n";
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "Shaded (last render): " << (impl.Shade ? "yes" : "no") << ", "
+     << this->GetNumberOfShadingLights() << " light(s)\n";
   os << indent << "MaximumNumberOfFunctions: " << MaximumFunctions << "\n";
   os << indent << "RenderedFunctions: " << impl.Functions.GetCount() << " of "
      << impl.Functions.GetNumberOfEligible() << " eligible\n";

@@ -61,10 +61,44 @@
  * their number. A volume with fewer than two voxels along an axis gives a
  * warning on every render and draws nothing.
  *
+ * Shading. When the rendered volume's property has ShadeOn (GetShade(), of
+ * component 0), each composited colour, the ETF colour of a segment (or a
+ * point sample), is shaded Blinn-Phong style with the property's
+ * GetAmbient(0), GetDiffuse(0), GetSpecular(0), GetSpecularPower(0) and the
+ * renderer's lights:
+ *   c (ka + kd sum_k Ld_k max(0, n.l_k)) + ks sum_k [n.l_k > 0] Ls_k max(0, n.h_k)^p,
+ * clamped to [0, 1]; opacity is not changed. l_k points towards light k
+ * (GetTransformedPosition() - GetTransformedFocalPoint(), so headlights, camera
+ * lights, scene lights and vtkLightKit's five lights are all supported), Ld_k and
+ * Ls_k are its diffuse and specular colours times its intensity (lights' ambient
+ * colours are not used: the ambient light is white), h_k = normalize(l_k + v),
+ * v towards the eye along the ray. At most 6 switched-on lights are used (as in
+ * VTK's own volume shader); a positional light is shaded as a directional one
+ * along its position -> focal point axis (no attenuation, no cone); both are
+ * reported with a warning once per light configuration. The normal is
+ * n = -g / |g|, g the gradient of the first feature component that the shader
+ * computes for the gradient-magnitude feature (central differences, taken to
+ * world space through the inverse transpose of the volume matrix times the
+ * image's direction matrix), averaged over the segment's two ends; it points
+ * from high to low values and, with the renderer's TwoSidedLighting (on by
+ * default), is turned towards the viewer. VALUE_GRADIENT_MAGNITUDE shading needs
+ * no extra texture fetch; TWO_FIELDS computes the gradient of its first field's
+ * component for shading (six more fetches per sample). Homogeneous regions:
+ * where |g| is below 1% of (finite range of that component / mean spacing)
+ * the colour is unshaded (a zero or non-finite gradient forms no normal: no
+ * NaN), above 4% fully shaded, a smoothstep blend between (the noise
+ * gradients of homogeneous materials, 1-2% on the shipped CTs, would
+ * otherwise shade with random normals). Shading is a compile-time switch of
+ * the shader: toggling ShadeOn rebuilds it once. Light and camera changes and
+ * ETF edits change uniforms only; a material change (SetAmbient, ...) is a
+ * change of the volume property, which the superclass answers with one
+ * rebuild, as for any volume property change. Cost: see
+ * Documentation/renderer.md (the target is at most 1.3x the unshaded frame).
+ *
  * Opacity follows vtkVolumeProperty::GetScalarOpacityUnitDistance() of the
- * rendered volume; the volume property's colour and opacity functions and its
- * shading flag are ignored. Use linear interpolation on the volume property.
- * Leave AutoAdjustSampleDistances off when images are compared.
+ * rendered volume; the volume property's colour and opacity functions are
+ * ignored. Use linear interpolation on the volume property. Leave
+ * AutoAdjustSampleDistances off when images are compared.
  */
 #ifndef vtkEllipsoidalGaussianVolumeMapper_h
 #define vtkEllipsoidalGaussianVolumeMapper_h
@@ -180,13 +214,18 @@ public:
   /**
    * Fragment uniform components the mapper's own uniforms take in the current
    * configuration: 770 for the ETFs, 1024 more for the NUMERICAL erf table,
-   * 1028 more with skipping. When they and a reserve of 512 for VTK's own
+   * 1028 more with skipping, 106 more when the last rendered volume was shaded. When they and a reserve of 512 for VTK's own
    * uniforms exceed GetMaximumFragmentUniformComponents(), every render gives
    * an error and draws nothing.
    */
   int GetNumberOfUniformComponents();
   /** GL_MAX_FRAGMENT_UNIFORM_COMPONENTS at the last render (0 before). */
   int GetMaximumFragmentUniformComponents();
+  /**
+   * Lights the last render shaded with: the renderer's switched-on lights, at
+   * most 6; 0 when the volume was not shaded (ShadeOff).
+   */
+  int GetNumberOfShadingLights();
 
 protected:
   vtkEllipsoidalGaussianVolumeMapper();

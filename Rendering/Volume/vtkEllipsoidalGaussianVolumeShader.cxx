@@ -2,6 +2,7 @@
 
 #include "vtkShaderProperty.h"
 
+#include "etfLighting.h"
 #include "etfSegmentIntegral.h"
 #include "etfShadingDec.h"
 #include "etfShadingExit.h"
@@ -53,7 +54,14 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   {
     declarations << "#define ETF_SKIPPING\n";
   }
-  declarations << etfSegmentIntegral << "\n" << etfShadingDec << "\n";
+  declarations << etfSegmentIntegral << "\n";
+  if (c.Shade)
+  {
+    declarations << "#define ETF_SHADE\n"
+                 << "#define ETF_MAX_LIGHTS " << c.MaximumLights << "\n"
+                 << etfLighting << "\n";
+  }
+  declarations << etfShadingDec << "\n";
 
   this->Code.assign(NUMBER_OF_TAGS, std::string());
   this->Code[SHADING_DEC] = declarations.str();

@@ -48,6 +48,8 @@ public:
     bool TwoFields = false;
     int Components[2] = { 0, 1 }; // texture component of each feature axis
     bool Skipping = true;
+    bool Shade = false; // gradient shading (etfLighting.glsl)
+    int MaximumLights = 6;
     int MaximumFunctions = 64;
     int ErfTableSize = 1024;
     double ErfTableRange = 4.0;

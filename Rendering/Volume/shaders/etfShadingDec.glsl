@@ -1,8 +1,9 @@
 // Classification and compositing with ellipsoidal Gaussian transfer functions.
 // Prepended by the mapper: ETF_MODE (0 analytic, 1 numerical table, 2 point
 // sampled), ETF_TWO_FIELDS (features = two components instead of value and
-// gradient magnitude), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the texture
-// components of the two axes), ETF_SKIPPING (empty-space skipping over a block
+// gradient magnitude), ETF_SHADE (gradient shading of the colour: the
+// functions of etfLighting.glsl), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the
+// texture components of the two axes), ETF_SKIPPING (empty-space skipping over a block
 // grid), ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
 // functions of etfSegmentIntegral.glsl. The uniforms etf_* are the mapper's
 // custom uniforms (VTK declares them with the other custom uniforms): changing
@@ -12,6 +13,7 @@
 vec3 etf_textureSize;    // texels per axis
 vec3 etf_voxelStep;      // one voxel in texture coordinates
 vec2 etf_previousFeature;
+vec3 etf_previousGradient; // gradient at the previous sample (the shading normal's source)
 bool etf_hasPrevious;
 float etf_segmentLength; // world length of one ray step
 float etf_logSegmentLength;
@@ -67,18 +69,11 @@ bool etf_isFinite(vec2 f)
   return !(any(isnan(f)) || any(isinf(f)));
 }
 
-// Feature vector at p (texture coordinates): (value, |gradient|) with the
-// gradient by central differences one voxel away along each axis, positions
-// clamped to the voxel-centre box, divided by 2 spacing (world units);
-// or (component ETF_COMPONENT_0, component ETF_COMPONENT_1) in two-field mode,
-// with no gradient fetch.
-vec2 etf_features(vec3 p)
+// Gradient of component ETF_COMPONENT_0 at p (texture coordinates): central
+// differences one voxel away along each axis, positions clamped to the
+// voxel-centre box, divided by 2 spacing (data units per world unit, grid axes).
+vec3 etf_gradient(vec3 p)
 {
-#ifdef ETF_TWO_FIELDS
-  vec4 t = texture3D(in_volume[0], p);
-  return vec2(etf_toData(t[ETF_COMPONENT_0], ETF_COMPONENT_0),
-    etf_toData(t[ETF_COMPONENT_1], ETF_COMPONENT_1));
-#else
   vec3 lo = in_texMin[0];
   vec3 hi = in_texMax[0];
   vec3 ex = vec3(etf_voxelStep.x, 0.0, 0.0);
@@ -91,7 +86,28 @@ vec2 etf_features(vec3 p)
     texture3D(in_volume[0], clamp(p - ey, lo, hi))[ETF_COMPONENT_0];
   difference.z = texture3D(in_volume[0], clamp(p + ez, lo, hi))[ETF_COMPONENT_0] -
     texture3D(in_volume[0], clamp(p - ez, lo, hi))[ETF_COMPONENT_0];
-  vec3 gradient = difference * etf_dataPerTexel(ETF_COMPONENT_0) / (2.0 * in_cellSpacing[0]);
+  return difference * etf_dataPerTexel(ETF_COMPONENT_0) / (2.0 * in_cellSpacing[0]);
+}
+
+// Feature vector at p (texture coordinates): (value, |gradient|) with the
+// gradient of etf_gradient(); or (component ETF_COMPONENT_0, component
+// ETF_COMPONENT_1) in two-field mode, with no gradient fetch unless shaded
+// (ETF_SHADE: the gradient of ETF_COMPONENT_0, six more fetches). gradient
+// receives the gradient (zero in two-field mode without shading): the
+// shading normal comes from it, at no extra fetch in value/gradient mode.
+vec2 etf_features(vec3 p, out vec3 gradient)
+{
+#ifdef ETF_TWO_FIELDS
+  vec4 t = texture3D(in_volume[0], p);
+#ifdef ETF_SHADE
+  gradient = etf_gradient(p);
+#else
+  gradient = vec3(0.0);
+#endif
+  return vec2(etf_toData(t[ETF_COMPONENT_0], ETF_COMPONENT_0),
+    etf_toData(t[ETF_COMPONENT_1], ETF_COMPONENT_1));
+#else
+  gradient = etf_gradient(p);
   float value = etf_toData(texture3D(in_volume[0], p)[ETF_COMPONENT_0], ETF_COMPONENT_0);
   return vec2(value, length(gradient));
 #endif
@@ -144,8 +160,9 @@ float etf_unitSegmentIntegralTable(vec2 a, vec2 b)
 #endif
 
 // Composite an emission-absorption contribution: optical depth and the
-// depth-weighted colour sum; never lets NaN or Inf reach g_fragColor.
-void etf_composite(float opticalDepth, vec3 weightedColor)
+// depth-weighted colour sum; never lets NaN or Inf reach g_fragColor. With
+// ETF_SHADE the colour (not the opacity) is shaded with the gradient.
+void etf_composite(float opticalDepth, vec3 weightedColor, vec3 gradient)
 {
   if (!(opticalDepth > 0.0) || opticalDepth > 1e30)
   {
@@ -153,14 +170,18 @@ void etf_composite(float opticalDepth, vec3 weightedColor)
   }
   float alpha = 1.0 - exp(-opticalDepth);
   vec3 color = clamp(weightedColor / opticalDepth, 0.0, 1.0);
+#ifdef ETF_SHADE
+  color = etf_shade(color, gradient);
+#endif
   float remaining = 1.0 - g_fragColor.a;
   g_fragColor.rgb += remaining * alpha * color;
   g_fragColor.a += remaining * alpha;
 }
 
 #if ETF_MODE == 2
-// Post-classification at one sample: opacity 1 - exp(-D sum_j tau_j g_j(x)).
-void etf_compositeSample(vec2 x)
+// Post-classification at one sample: opacity 1 - exp(-D sum_j tau_j g_j(x)),
+// colour shaded with the sample's gradient.
+void etf_compositeSample(vec2 x, vec3 gradient)
 {
   float depth = 0.0;
   vec3 weighted = vec3(0.0);
@@ -175,13 +196,14 @@ void etf_compositeSample(vec2 x)
     depth += r;
     weighted += r * etf_functions[3 * j + 2].rgb;
   }
-  etf_composite(depth, weighted);
+  etf_composite(depth, weighted, gradient);
 }
 #else
 // Pre-integrated segment between features f (front) and b (back), taken as
 // linear: R_j = tau_j D UnitSegmentIntegral(W_j (f - mu_j), W_j (b - mu_j)).
 // An ETF whose closest approach keeps tau_j D exp(-C/2) below 2^-24 is culled.
-void etf_compositeSegment(vec2 f, vec2 b)
+// The colour is shaded with gradient (the mean of the endpoints' gradients).
+void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient)
 {
   float depth = 0.0;
   vec3 weighted = vec3(0.0);
@@ -207,7 +229,7 @@ void etf_compositeSegment(vec2 f, vec2 b)
     depth += r;
     weighted += r * etf_functions[3 * j + 2].rgb;
   }
-  etf_composite(depth, weighted);
+  etf_composite(depth, weighted, gradient);
 }
 #endif
 

@@ -14,18 +14,20 @@
       float etf_fullLength = etf_segmentLength;
       etf_segmentLength = etf_fraction * etf_fullLength;
       etf_logSegmentLength = log(max(etf_segmentLength, 1e-30));
-      vec2 etf_exitFeature = etf_features(etf_exit);
+      vec3 etf_exitGradient;
+      vec2 etf_exitFeature = etf_features(etf_exit, etf_exitGradient);
 #if ETF_MODE == 2
       // Right-endpoint rule, as for every other sample: the tail's weight at
       // its far end.
       if (etf_isFinite(etf_exitFeature))
       {
-        etf_compositeSample(etf_exitFeature);
+        etf_compositeSample(etf_exitFeature, etf_exitGradient);
       }
 #else
       if (etf_hasPrevious && etf_isFinite(etf_exitFeature))
       {
-        etf_compositeSegment(etf_previousFeature, etf_exitFeature);
+        etf_compositeSegment(etf_previousFeature, etf_exitFeature,
+          0.5 * (etf_previousGradient + etf_exitGradient));
       }
 #endif
       etf_segmentLength = etf_fullLength;

@@ -4,19 +4,22 @@
     // segment that starts or ends at it is composited.
     if (!g_skip)
     {
-      vec2 etf_feature = etf_features(g_dataPos);
+      vec3 etf_sampleGradient;
+      vec2 etf_feature = etf_features(g_dataPos, etf_sampleGradient);
       bool etf_valid = etf_isFinite(etf_feature);
 #if ETF_MODE == 2
       if (etf_valid)
       {
-        etf_compositeSample(etf_feature);
+        etf_compositeSample(etf_feature, etf_sampleGradient);
       }
 #else
       if (etf_hasPrevious && etf_valid)
       {
-        etf_compositeSegment(etf_previousFeature, etf_feature);
+        etf_compositeSegment(etf_previousFeature, etf_feature,
+          0.5 * (etf_previousGradient + etf_sampleGradient));
       }
       etf_previousFeature = etf_feature;
+      etf_previousGradient = etf_sampleGradient;
       etf_hasPrevious = etf_valid;
 #endif
 #ifdef ETF_SKIPPING

@@ -6,8 +6,13 @@
   // The first sample lies g_rayJitter inside the box: start the first segment
   // at the entry point itself, so that segments cover the ray from the entry
   // (as point sampling's D-weighted samples do) instead of losing one step.
-  etf_previousFeature = etf_features(clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]));
+  etf_previousFeature = etf_features(
+    clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]), etf_previousGradient);
   etf_hasPrevious = etf_isFinite(etf_previousFeature);
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;
+#endif
+#ifdef ETF_SHADE
+  // View and halfway vectors of this ray (VTK's computeRayDirection(), dataset space).
+  etf_initLighting(computeRayDirection());
 #endif
