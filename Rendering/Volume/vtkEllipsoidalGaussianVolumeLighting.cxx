@@ -21,7 +21,7 @@
 const std::vector<const char*>& vtkEllipsoidalGaussianVolumeLighting::GetUniformNames()
 {
   static const std::vector<const char*> names = { "etf_normalRows", "etf_worldRows",
-    "etf_lightCount", "etf_lightDirection", "etf_lightDiffuse", "etf_lightSpecular",
+    "etf_lightDirection", "etf_lightDiffuse", "etf_lightSpecular",
     "etf_material", "etf_shadeBand", "etf_twoSidedLighting" };
   return names;
 }
@@ -29,8 +29,8 @@ const std::vector<const char*>& vtkEllipsoidalGaussianVolumeLighting::GetUniform
 //------------------------------------------------------------------------------
 int vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents()
 {
-  // Two mat3 as vec3[3], three vec3[6], a vec4, a vec2, two ints.
-  return 4 * 3 * 2 + 4 * GetMaximumNumberOfLights() * 3 + 4 + 4 + 2;
+  // Two mat3 as vec3[3], three vec3[6], a vec4, a vec2, an int.
+  return 4 * 3 * 2 + 4 * GetMaximumNumberOfLights() * 3 + 4 + 4 + 1;
 }
 
 //------------------------------------------------------------------------------
@@ -175,7 +175,6 @@ void vtkEllipsoidalGaussianVolumeLighting::SetUniforms(vtkRenderer* ren, vtkVolu
 
   uniforms->SetUniform3fv("etf_normalRows", 3, normalRows);
   uniforms->SetUniform3fv("etf_worldRows", 3, worldRows);
-  uniforms->SetUniformi("etf_lightCount", count);
   uniforms->SetUniform3fv("etf_lightDirection", maximum, lightDirection);
   uniforms->SetUniform3fv("etf_lightDiffuse", maximum, lightDiffuse);
   uniforms->SetUniform3fv("etf_lightSpecular", maximum, lightSpecular);

@@ -23,6 +23,8 @@
  *   (the ray direction to world space, for the view vector);
  * - the material: ambient, diffuse, specular and specular power of the volume
  *   property's component 0; the renderer's TwoSidedLighting;
+ * - GetNumberOfLights(), the lights used: the mapper compiles it into the
+ *   shader (loops of constant trip count), so a change of it rebuilds once;
  * - the gradient band of the homogeneous-region fallback: below
  *   GetShadeBandLow() times (finite range of the component / mean spacing) a
  *   sample is unshaded, above GetShadeBandHigh() times it fully shaded.

@@ -351,6 +351,25 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     }
   }
 
+  // Gradient shading: its uniforms first, since the number of lights is a
+  // compile-time constant of the shader, as ShadeOn itself (a change rebuilds once).
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+  impl.Shade = vol->GetProperty()->GetShade() != 0;
+  if (impl.Shade)
+  {
+    std::string lightWarnings;
+    impl.Lighting.SetUniforms(ren, vol, input, scalars, components[0], uniforms, lightWarnings);
+    if (!lightWarnings.empty())
+    {
+      vtkWarningMacro(<< "Shading: " << lightWarnings);
+    }
+  }
+  else
+  {
+    RemoveUniforms(uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
+  }
+
   // Shader replacements of this volume, on every render.
   vtkEllipsoidalGaussianVolumeShader::Configuration configuration;
   configuration.IntegrationMode = this->IntegrationMode;
@@ -358,16 +377,13 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.Components[0] = components[0];
   configuration.Components[1] = components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
-  // Shading is a compile-time switch: toggling ShadeOn rebuilds once (so does
-  // any volume property change in the superclass).
-  impl.Shade = vol->GetProperty()->GetShade() != 0;
   configuration.Shade = impl.Shade;
+  configuration.Lights = impl.Shade ? impl.Lighting.GetNumberOfLights() : 0;
   configuration.MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
   configuration.MaximumFunctions = MaximumFunctions;
   configuration.ErfTableSize = ErfTableSize;
   configuration.ErfTableRange = ErfTableRange;
   impl.Shader.SetConfiguration(configuration);
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::string warnings, error;
   const bool applied = impl.Shader.Apply(shaderProperty, warnings, error);
   if (!warnings.empty())
@@ -448,7 +464,6 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     ++this->NumberOfBlockUpdates;
   }
 
-  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniformi("etf_count", impl.Functions.GetCount());
   uniforms->SetUniform4fv("etf_functions", 3 * MaximumFunctions, impl.Functions.GetData());
   uniforms->SetUniformf(
@@ -478,19 +493,6 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   else
   {
     RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
-  }
-  if (impl.Shade)
-  {
-    std::string lightWarnings;
-    impl.Lighting.SetUniforms(ren, vol, input, scalars, components[0], uniforms, lightWarnings);
-    if (!lightWarnings.empty())
-    {
-      vtkWarningMacro(<< "Shading: " << lightWarnings);
-    }
-  }
-  else
-  {
-    RemoveUniforms(uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
   }
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader

@@ -88,12 +88,16 @@
  * the colour is unshaded (a zero or non-finite gradient forms no normal: no
  * NaN), above 4% fully shaded, a smoothstep blend between (the noise
  * gradients of homogeneous materials, 1-2% on the shipped CTs, would
- * otherwise shade with random normals). Shading is a compile-time switch of
- * the shader: toggling ShadeOn rebuilds it once. Light and camera changes and
- * ETF edits change uniforms only; a material change (SetAmbient, ...) is a
- * change of the volume property, which the superclass answers with one
- * rebuild, as for any volume property change. Cost: see
- * Documentation/renderer.md (the target is at most 1.3x the unshaded frame).
+ * otherwise shade with random normals). Along each ray, faint contributions
+ * keep their unshaded colour while their summed share of the pixel stays
+ * below 1/512 (the colour error bound; most samples in the Gaussian tails).
+ * Shading and the number of lights are compile-time switches of the shader:
+ * toggling ShadeOn, or switching a light on or off, rebuilds it once. A
+ * light's direction or colour, the camera and ETF edits change uniforms
+ * only; a material change (SetAmbient, ...) is a change of the volume
+ * property, which the superclass answers with one rebuild, as for any volume
+ * property change. Cost: see Documentation/renderer.md (the target is at
+ * most 1.3x the unshaded frame).
  *
  * Opacity follows vtkVolumeProperty::GetScalarOpacityUnitDistance() of the
  * rendered volume; the volume property's colour and opacity functions are
@@ -214,9 +218,10 @@ public:
   /**
    * Fragment uniform components the mapper's own uniforms take in the current
    * configuration: 770 for the ETFs, 1024 more for the NUMERICAL erf table,
-   * 1028 more with skipping, 106 more when the last rendered volume was shaded. When they and a reserve of 512 for VTK's own
-   * uniforms exceed GetMaximumFragmentUniformComponents(), every render gives
-   * an error and draws nothing.
+   * 1028 more with skipping, 105 more when the last rendered volume was
+   * shaded. When they and a reserve of 512 for VTK's own uniforms exceed
+   * GetMaximumFragmentUniformComponents(), every render gives an error and
+   * draws nothing.
    */
   int GetNumberOfUniformComponents();
   /** GL_MAX_FRAGMENT_UNIFORM_COMPONENTS at the last render (0 before). */

@@ -59,6 +59,7 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   {
     declarations << "#define ETF_SHADE\n"
                  << "#define ETF_MAX_LIGHTS " << c.MaximumLights << "\n"
+                 << "#define ETF_LIGHT_COUNT " << c.Lights << "\n"
                  << etfLighting << "\n";
   }
   declarations << etfShadingDec << "\n";

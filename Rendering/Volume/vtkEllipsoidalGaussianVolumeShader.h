@@ -49,6 +49,7 @@ public:
     int Components[2] = { 0, 1 }; // texture component of each feature axis
     bool Skipping = true;
     bool Shade = false; // gradient shading (etfLighting.glsl)
+    int Lights = 0;     // lights shaded with (a loop of constant trip count)
     int MaximumLights = 6;
     int MaximumFunctions = 64;
     int ErfTableSize = 1024;

@@ -14,6 +14,11 @@ vec3 etf_textureSize;    // texels per axis
 vec3 etf_voxelStep;      // one voxel in texture coordinates
 vec2 etf_previousFeature;
 vec3 etf_previousGradient; // gradient at the previous sample (the shading normal's source)
+#ifdef ETF_SHADE
+// What is left of the ray's share of contributions composited unshaded.
+#define ETF_UNSHADED_BUDGET (1.0 / 512.0)
+float etf_unshadedBudget;
+#endif
 bool etf_hasPrevious;
 float etf_segmentLength; // world length of one ray step
 float etf_logSegmentLength;
@@ -170,10 +175,25 @@ void etf_composite(float opticalDepth, vec3 weightedColor, vec3 gradient)
   }
   float alpha = 1.0 - exp(-opticalDepth);
   vec3 color = clamp(weightedColor / opticalDepth, 0.0, 1.0);
-#ifdef ETF_SHADE
-  color = etf_shade(color, gradient);
-#endif
   float remaining = 1.0 - g_fragColor.a;
+#ifdef ETF_SHADE
+  // A contribution whose share of the pixel (remaining * alpha) fits in the
+  // ray's unshaded budget keeps its unshaded colour and spends the budget:
+  // the pixel's colour is then off by less than ETF_UNSHADED_BUDGET in total
+  // (colours lie in [0, 1]), and the Gaussian tails' faint samples, most of
+  // the samples in the active blocks, are not shaded. llvmpipe runs an if's
+  // body masked for every SIMD lane group but skips a loop that no lane
+  // enters: the shading sits in a loop run at most once.
+  float etf_share = remaining * alpha;
+  bool etf_unshaded = etf_share <= etf_unshadedBudget;
+  etf_unshadedBudget -= etf_unshaded ? etf_share : 0.0;
+  float etf_toShade = etf_unshaded ? 0.0 : 1.0;
+  while (etf_toShade > 0.0)
+  {
+    color = etf_shade(color, gradient);
+    etf_toShade = 0.0;
+  }
+#endif
   g_fragColor.rgb += remaining * alpha * color;
   g_fragColor.a += remaining * alpha;
 }

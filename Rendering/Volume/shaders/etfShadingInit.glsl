@@ -15,4 +15,5 @@
 #ifdef ETF_SHADE
   // View and halfway vectors of this ray (VTK's computeRayDirection(), dataset space).
   etf_initLighting(computeRayDirection());
+  etf_unshadedBudget = ETF_UNSHADED_BUDGET;
 #endif
