@@ -1,6 +1,9 @@
 // Baseline images of the Engine and the Tooth with automatic ETFs (fitted once
 // by vtkGMMHistogramFilter, 8 components, air/background ones hidden, peak
-// opacity 0.3; stored in Testing/Data/*_etfs.json), in each integration mode.
+// opacity 0.3; stored in Testing/Data/*_etfs.json), in each integration mode,
+// and ANALYTIC with gradient shading (ShadeOn: ambient 0.3, diffuse 0.7,
+// specular 0.3, power 20, the renderer's headlight), which must also differ
+// from the unshaded image (RMSE > 3 levels, more than the baseline tolerance).
 // The comparison is tight: RMSE <= 2 grey levels and at most 0.5% of the
 // pixels off by more than 24 levels; a vertically flipped baseline must fail.
 // ETF_UPDATE_BASELINES=1 writes the baselines instead. Run under xvfb-run.
@@ -18,6 +21,7 @@
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
@@ -49,6 +53,47 @@ bool FileExists(const std::string& path)
 {
   struct stat info;
   return stat(path.c_str(), &info) == 0;
+}
+
+// The window's RGB image.
+vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+// Compares image with the baseline file (written instead with update, or
+// when missing: then the check fails).
+void CheckBaseline(vtkImageData* image, const std::string& file, const std::string& label, bool update)
+{
+  if (update || !FileExists(file))
+  {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(file.c_str());
+    writer->SetInputData(image);
+    writer->Write();
+    std::printf("wrote baseline %s\n", file.c_str());
+    ETF_CHECK(update); // without ETF_UPDATE_BASELINES a missing baseline fails
+    return;
+  }
+  vtkNew<vtkPNGReader> png;
+  png->SetFileName(file.c_str());
+  png->Update();
+  const etf_test::ImageDifference same =
+    etf_test::CompareImages(image, png->GetOutput(), 3, BadPixelLevels);
+  const etf_test::ImageDifference flipped =
+    etf_test::CompareImages(image, png->GetOutput(), 3, BadPixelLevels, true);
+  std::printf("%s: RMSE %.3f <= 2 levels, %.4f%% pixels off by > 24 (<= 0.5%%); the flipped "
+              "baseline fails (RMSE %.2f > 2)\n",
+    label.c_str(), same.Rmse, 100.0 * same.FractionOver, flipped.Rmse);
+  ETF_CHECK(same.Valid && same.Rmse <= 2.0 && same.FractionOver <= 0.005);
+  ETF_CHECK(flipped.Valid && flipped.Rmse > 2.0);
 }
 
 void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
@@ -91,44 +136,19 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   renderer->GetActiveCamera()->Elevation(20.0);
   renderer->ResetCameraClippingRange();
 
-  vtkNew<vtkImageData> analyticImage;
+  vtkSmartPointer<vtkImageData> analyticImage;
   const char* modes[3] = { "analytic", "numerical", "pointsampled" };
   for (int mode = 0; mode < 3; ++mode)
   {
     mapper->SetIntegrationMode(mode);
     window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
+    auto image = Grab(window);
     if (mode == 0)
     {
-      analyticImage->DeepCopy(grab->GetOutput());
+      analyticImage = image;
     }
-    const std::string file = baselineDir + "/ETFMapper_" + name + "_" + modes[mode] + ".png";
-    if (update || !FileExists(file))
-    {
-      vtkNew<vtkPNGWriter> writer;
-      writer->SetFileName(file.c_str());
-      writer->SetInputData(grab->GetOutput());
-      writer->Write();
-      std::printf("wrote baseline %s\n", file.c_str());
-      ETF_CHECK(update); // without ETF_UPDATE_BASELINES a missing baseline fails
-      continue;
-    }
-    vtkNew<vtkPNGReader> png;
-    png->SetFileName(file.c_str());
-    png->Update();
-    const etf_test::ImageDifference same =
-      etf_test::CompareImages(grab->GetOutput(), png->GetOutput(), 3, BadPixelLevels);
-    const etf_test::ImageDifference flipped =
-      etf_test::CompareImages(grab->GetOutput(), png->GetOutput(), 3, BadPixelLevels, true);
-    std::printf("%s %s: RMSE %.3f <= 2 levels, %.4f%% pixels off by > 24 (<= 0.5%%); the flipped "
-                "baseline fails (RMSE %.2f > 2)\n",
-      name.c_str(), modes[mode], same.Rmse, 100.0 * same.FractionOver, flipped.Rmse);
-    ETF_CHECK(same.Valid && same.Rmse <= 2.0 && same.FractionOver <= 0.005);
-    ETF_CHECK(flipped.Valid && flipped.Rmse > 2.0);
+    CheckBaseline(image, baselineDir + "/ETFMapper_" + name + "_" + modes[mode] + ".png",
+      name + " " + modes[mode], update);
   }
 
   // Empty-space skipping on real data: the image without it is the same.
@@ -138,17 +158,26 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
   mapper->SetIntegrationModeToAnalytic();
   mapper->EmptySpaceSkippingOff();
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
   const etf_test::ImageDifference skipping =
-    etf_test::CompareImages(grab->GetOutput(), analyticImage, 3, BadPixelLevels);
+    etf_test::CompareImages(Grab(window), analyticImage, 3, BadPixelLevels);
   std::printf("%s: skipping off vs on RMSE %.3f <= 0.5 levels, %d of %d blocks active\n",
     name.c_str(), skipping.Rmse, active, counts[0] * counts[1] * counts[2]);
   ETF_CHECK(skipping.Valid && skipping.Rmse <= 0.5 && skipping.FractionOver == 0.0);
   ETF_CHECK(active < counts[0] * counts[1] * counts[2]);
+
+  // Gradient shading with the headlight.
+  mapper->EmptySpaceSkippingOn();
+  property->ShadeOn();
+  property->SetAmbient(0.3);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.3);
+  property->SetSpecularPower(20.0);
+  window->Render();
+  auto shaded = Grab(window);
+  const etf_test::ImageDifference shading = etf_test::CompareImages(shaded, analyticImage, 3);
+  std::printf("%s: shaded vs unshaded RMSE %.2f > 3 levels\n", name.c_str(), shading.Rmse);
+  ETF_CHECK(shading.Valid && shading.Rmse > 3.0); // more than the baseline tolerance
+  CheckBaseline(shaded, baselineDir + "/ETFMapper_" + name + "_shaded.png", name + " shaded", update);
 }
 } // namespace
 
