@@ -3,15 +3,18 @@
 // VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table), over
 // sample distances 0.125 .. 2 voxels, on the Engine and the tooth (both shrunk by 2 to keep
 // llvmpipe and the reference fast); plus frame times for
-// k = 3..6 ETFs (analytic vs numerical), empty-space skipping on vs off, and
-// the frame right after an ETF edit vs an ordinary frame.
+// k = 3..6 ETFs (analytic vs numerical), empty-space skipping on vs off, the
+// frame right after an ETF edit vs an ordinary frame, and gradient shading
+// (volume property ShadeOn) vs ShadeOff on the shrunk and the full-resolution
+// Engine (the fitted engine_etfs.json set; issue 7's target: at most 1.3x).
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
-//                      [--skipping-only] [--function-count-only]
+//                      [--skipping-only] [--function-count-only] [--shading-only]
 //
 // Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
-// rendering_k.csv, rendering_skipping.csv, rendering_edit.csv into the output
-// directory; Benchmarks/plot_rendering.py draws the error-vs-time PNG.
+// rendering_k.csv, rendering_skipping.csv, rendering_edit.csv,
+// rendering_shading.csv into the output directory; Benchmarks/plot_rendering.py
+// draws the error-vs-time PNG.
 // Frame time: median over an orbit of views (azimuth steps of 360/views),
 // each a Render() followed by WaitForCompletion(). Errors: RMSE and maximum
 // over all pixels and RGBA channels at two of the views.
@@ -44,11 +47,23 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace
 {
 double Now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// CPU seconds of this process, every thread (llvmpipe's rasteriser threads
+// included): less sensitive than wall time to other jobs on a shared machine.
+double CpuNow()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 struct Options
@@ -60,6 +75,7 @@ struct Options
   bool Quick = false;
   bool SkippingOnly = false; // only the skipping rows (quick before/after checks)
   bool FunctionCountOnly = false; // only the k = 3..6 rows (the paper's Table 1)
+  bool ShadingOnly = false;       // only the ShadeOn vs ShadeOff rows
 };
 
 struct Errors
@@ -519,6 +535,18 @@ void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
   csv << d.Name << "," << t[0] << "," << t[1] << "," << difference << "\n";
 }
 
+// The baseline test's fitted Engine ETFs (Rendering/Volume/Testing/Data/engine_etfs.json).
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> FittedEngineFunctions(const Options& options)
+{
+  std::ifstream json(options.DataDirectory + "/../Rendering/Volume/Testing/Data/engine_etfs.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  vtkNew<vtkETFJSONReader> reader;
+  reader->SetInputString(text);
+  reader->ReadFromInputStringOn();
+  return !text.empty() && reader->ReadInto(functions) ? functions : nullptr;
+}
+
 // Skipping on both datasets, and on the Engine with all 3 automatic ETFs
 // visible (the air ones included).
 void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstream& csv)
@@ -532,15 +560,10 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   withAir.Functions = AutomaticFunctions(withAir.Image, 3);
   Skipping(bench, withAir, csv);
   // A set with blocks to skip: the baseline test's fitted Engine ETFs.
-  std::ifstream json(bench.Opt.DataDirectory + "/../Rendering/Volume/Testing/Data/engine_etfs.json");
-  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   Dataset fitted = datasets[0];
   fitted.Name = "engine-fitted-json";
-  fitted.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
-  vtkNew<vtkETFJSONReader> reader;
-  reader->SetInputString(text);
-  reader->ReadFromInputStringOn();
-  if (!text.empty() && reader->ReadInto(fitted.Functions))
+  fitted.Functions = FittedEngineFunctions(bench.Opt);
+  if (fitted.Functions)
   {
     Skipping(bench, fitted, csv);
   }
@@ -571,6 +594,79 @@ void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
   std::printf("\n%s: ordinary frame %.4f s, frame right after an ETF edit %.4f s (ratio %.2f)\n",
     d.Name.c_str(), a, b, a > 0 ? b / a : 0.0);
   csv << d.Name << "," << a << "," << b << "\n";
+}
+
+// Median wall and CPU time per frame over an orbit.
+void MedianOrbitTimes(Bench& bench, double& wall, double& cpu)
+{
+  bench.View(0);
+  bench.Window->Render();
+  std::vector<double> walls, cpus;
+  for (int v = 0; v < bench.Opt.Views; ++v)
+  {
+    bench.View(v);
+    const double c0 = CpuNow();
+    walls.push_back(bench.TimedRender());
+    cpus.push_back(CpuNow() - c0);
+  }
+  wall = Median(walls);
+  cpu = Median(cpus);
+}
+
+// Gradient shading: median frame time ShadeOff and ShadeOn (each state timed
+// in three alternating rounds, the median of the rounds' medians, to spread
+// the shared machine's load), wall and CPU time, sample distance 0.5 voxel,
+// skipping on, the headlight, ANALYTIC and POINT_SAMPLED.
+void Shading(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  bench.Mapper->SetTransferFunction(d.Functions);
+  bench.Mapper->SetEmptySpaceSkipping(true);
+  bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
+  int dims[3];
+  d.Image->GetDimensions(dims);
+  std::printf("\n%s (%d x %d x %d, %d x %d): median frame time, ShadeOff vs ShadeOn\n",
+    d.Name.c_str(), dims[0], dims[1], dims[2], bench.Opt.ImageSize, bench.Opt.ImageSize);
+  std::printf("  %-13s %-10s %-10s %-8s %-10s %-10s %-8s\n", "mode", "off s", "on s", "on/off",
+    "off cpu s", "on cpu s", "on/off");
+  for (int mode : { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC,
+         vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED })
+  {
+    bench.Mapper->SetIntegrationMode(mode);
+    std::vector<double> walls[2], cpus[2];
+    for (int round = 0; round < 3; ++round)
+    {
+      for (int on = 0; on < 2; ++on)
+      {
+        bench.Property->SetShade(on);
+        double wall, cpu;
+        MedianOrbitTimes(bench, wall, cpu);
+        walls[on].push_back(wall);
+        cpus[on].push_back(cpu);
+      }
+    }
+    const double off = Median(walls[0]), on = Median(walls[1]);
+    const double offCpu = Median(cpus[0]), onCpu = Median(cpus[1]);
+    std::printf("  %-13s %-10.4f %-10.4f %-8.3f %-10.4f %-10.4f %-8.3f\n", MethodName(mode), off,
+      on, off > 0 ? on / off : 0.0, offCpu, onCpu, offCpu > 0 ? onCpu / offCpu : 0.0);
+    csv << d.Name << "," << dims[0] << "x" << dims[1] << "x" << dims[2] << ","
+        << bench.Opt.ImageSize << "," << MethodName(mode) << "," << off << "," << on << ","
+        << (off > 0 ? on / off : 0.0) << "," << offCpu << "," << onCpu << ","
+        << (offCpu > 0 ? onCpu / offCpu : 0.0) << "\n";
+    csv.flush();
+  }
+  bench.Property->ShadeOff();
+}
+
+void ShadingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstream& csv)
+{
+  Shading(bench, datasets[0], csv);
+  Dataset full{ "engine-full-fitted-json", Load(bench.Opt.DataDirectory + "/engine_ct.nhdr", 1),
+    FittedEngineFunctions(bench.Opt), 1.0 };
+  if (full.Functions)
+  {
+    Shading(bench, full, csv);
+  }
 }
 } // namespace
 
@@ -604,6 +700,10 @@ int main(int argc, char* argv[])
     else if (arg == "--function-count-only")
     {
       options.FunctionCountOnly = true;
+    }
+    else if (arg == "--shading-only")
+    {
+      options.ShadingOnly = true;
     }
     else if (arg == "--quick")
     {
@@ -650,6 +750,16 @@ int main(int argc, char* argv[])
     SkippingRows(bench, datasets, skipping);
     return 0;
   }
+  const std::string shadingHeader =
+    "dataset,dimensions,image_size,method,shade_off_frame_s,shade_on_frame_s,ratio,"
+    "shade_off_cpu_s,shade_on_cpu_s,cpu_ratio\n";
+  if (options.ShadingOnly)
+  {
+    std::ofstream shading(out + "rendering_shading.csv");
+    shading << shadingHeader;
+    ShadingRows(bench, datasets, shading);
+    return 0;
+  }
   const std::string countsHeader = "dataset,k,analytic_frame_s,numerical_frame_s\n";
   if (options.FunctionCountOnly)
   {
@@ -686,5 +796,9 @@ int main(int argc, char* argv[])
   {
     EditCost(bench, d, edits);
   }
+
+  std::ofstream shading(out + "rendering_shading.csv");
+  shading << shadingHeader;
+  ShadingRows(bench, datasets, shading);
   return 0;
 }
