@@ -4,6 +4,7 @@
 #include "vtkEllipsoidalGaussianVolumeBlocks.h"
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
+#include "vtkEllipsoidalGaussianVolumeLighting.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
 
 #include "vtkCallbackCommand.h"
@@ -17,6 +18,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
+#include "vtkUniforms.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeInputHelper.h"
@@ -25,6 +27,8 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -36,6 +40,30 @@ constexpr double SkippingOpticalDepth = 1.0 / 256.0;
 // GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, and what VTK's own uniforms may take.
 constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
 constexpr int UniformReserve = 512;
+bool HasUniform(vtkUniforms* uniforms, const char* name)
+{
+  for (int i = 0; i < uniforms->GetNumberOfUniforms(); ++i)
+  {
+    if (!std::strcmp(uniforms->GetNthUniformName(i), name))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// RemoveUniform bumps the uniform list's MTime (a shader rebuild) even for a
+// uniform that is not there: remove only what is.
+void RemoveUniforms(vtkUniforms* uniforms, const std::vector<const char*>& names)
+{
+  for (const char* name : names)
+  {
+    if (HasUniform(uniforms, name))
+    {
+      uniforms->RemoveUniform(name);
+    }
+  }
+}
 } // namespace
 
 struct vtkEllipsoidalGaussianVolumeMapper::Internals
@@ -58,6 +86,8 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
 
   vtkEllipsoidalGaussianVolumeShader Shader;
   vtkEllipsoidalGaussianVolumeInput Input;
+  vtkEllipsoidalGaussianVolumeLighting Lighting;
+  bool Shade = false; // the last render's volume was shaded
   vtkEllipsoidalGaussianVolumeFunctions Functions;
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
@@ -242,12 +272,18 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
   return vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(
-    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping);
+    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping) +
+    (this->Impl->Shade ? vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents() : 0);
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetMaximumFragmentUniformComponents()
 {
   return this->Impl->UniformLimit;
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfShadingLights()
+{
+  return this->Impl->Shade ? this->Impl->Lighting.GetNumberOfLights() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -319,6 +355,25 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     }
   }
 
+  // Gradient shading: its uniforms first, since the number of lights is a
+  // compile-time constant of the shader, as ShadeOn itself (a change rebuilds once).
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+  impl.Shade = vol->GetProperty()->GetShade() != 0;
+  if (impl.Shade)
+  {
+    std::string lightWarnings;
+    impl.Lighting.SetUniforms(ren, vol, input, scalars, components[0], uniforms, lightWarnings);
+    if (!lightWarnings.empty())
+    {
+      vtkWarningMacro(<< "Shading: " << lightWarnings);
+    }
+  }
+  else
+  {
+    RemoveUniforms(uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
+  }
+
   // Shader replacements of this volume, on every render.
   vtkEllipsoidalGaussianVolumeShader::Configuration configuration;
   configuration.IntegrationMode = this->IntegrationMode;
@@ -326,11 +381,13 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.Components[0] = components[0];
   configuration.Components[1] = components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
+  configuration.Shade = impl.Shade;
+  configuration.Lights = impl.Shade ? impl.Lighting.GetNumberOfLights() : 0;
+  configuration.MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
   configuration.MaximumFunctions = MaximumFunctions;
   configuration.ErfTableSize = vtkEllipsoidalGaussianVolumeFunctions::ErfTableSize;
   configuration.ErfTableRange = vtkEllipsoidalGaussianVolumeFunctions::ErfTableRange;
   impl.Shader.SetConfiguration(configuration);
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::string warnings, error;
   const bool applied = impl.Shader.Apply(shaderProperty, warnings, error);
   if (!warnings.empty())
@@ -491,6 +548,8 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "TransferFunction: " << impl.TransferFunction.GetPointer() << "\n";
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "Shaded (last render): " << (impl.Shade ? "yes" : "no") << ", "
+     << this->GetNumberOfShadingLights() << " light(s)\n";
   os << indent << "MaximumNumberOfFunctions: " << MaximumFunctions << "\n";
   os << indent << "RenderedFunctions: " << impl.Functions.GetCount() << " of "
      << impl.Functions.GetNumberOfEligible() << " eligible\n";

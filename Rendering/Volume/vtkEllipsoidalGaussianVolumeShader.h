@@ -48,6 +48,9 @@ public:
     bool TwoFields = false;
     int Components[2] = { 0, 1 }; // texture component of each feature axis
     bool Skipping = true;
+    bool Shade = false; // gradient shading (etfLighting.glsl)
+    int Lights = 0;     // lights shaded with (a loop of constant trip count)
+    int MaximumLights = 6;
     int MaximumFunctions = 64;
     int ErfTableSize = 1024;
     double ErfTableRange = 4.0;
@@ -56,7 +59,8 @@ public:
     {
       return this->IntegrationMode == o.IntegrationMode && this->TwoFields == o.TwoFields &&
         this->Components[0] == o.Components[0] && this->Components[1] == o.Components[1] &&
-        this->Skipping == o.Skipping && this->MaximumFunctions == o.MaximumFunctions &&
+        this->Skipping == o.Skipping && this->Shade == o.Shade && this->Lights == o.Lights &&
+        this->MaximumLights == o.MaximumLights && this->MaximumFunctions == o.MaximumFunctions &&
         this->ErfTableSize == o.ErfTableSize && this->ErfTableRange == o.ErfTableRange;
     }
   };
