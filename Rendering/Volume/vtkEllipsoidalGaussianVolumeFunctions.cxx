@@ -31,9 +31,12 @@ std::vector<float> MakeErfTable()
   return table;
 }
 
+} // namespace
+
 // RemoveUniform bumps the uniform list's MTime even for a uniform that is not
 // there: remove only what is.
-void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> names)
+void vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(
+  vtkUniforms* uniforms, const std::vector<const char*>& names)
 {
   for (const char* name : names)
   {
@@ -47,7 +50,6 @@ void RemoveUniforms(vtkUniforms* uniforms, std::initializer_list<const char*> na
     }
   }
 }
-} // namespace
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeFunctions::Pack(

@@ -45,6 +45,8 @@ public:
 
   /** ETFs packed (at most MaximumFunctions). */
   int GetCount() const { return static_cast<int>(this->Indices.size()); }
+  /** Removes those of names that uniforms holds (RemoveUniform of an absent one would still mark them modified). */
+  static void RemoveUniforms(vtkUniforms* uniforms, const std::vector<const char*>& names);
   /** Visible, non-transparent, representable ETFs, before the truncation. */
   int GetNumberOfEligible() const { return this->Eligible; }
   /** The set index of each packed ETF, increasing. */

@@ -40,40 +40,14 @@ constexpr double SkippingOpticalDepth = 1.0 / 256.0;
 // GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, and what VTK's own uniforms may take.
 constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
 constexpr int UniformReserve = 512;
-bool HasUniform(vtkUniforms* uniforms, const char* name)
-{
-  for (int i = 0; i < uniforms->GetNumberOfUniforms(); ++i)
-  {
-    if (!std::strcmp(uniforms->GetNthUniformName(i), name))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-// RemoveUniform bumps the uniform list's MTime (a shader rebuild) even for a
-// uniform that is not there: remove only what is.
-void RemoveUniforms(vtkUniforms* uniforms, const std::vector<const char*>& names)
-{
-  for (const char* name : names)
-  {
-    if (HasUniform(uniforms, name))
-    {
-      uniforms->RemoveUniform(name);
-    }
-  }
-}
 } // namespace
 
 struct vtkEllipsoidalGaussianVolumeMapper::Internals
 {
   vtkEllipsoidalGaussianVolumeMapper* Self = nullptr;
   vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> TransferFunction;
-  vtkWeakPointer<vtkETFFeatureSpace> ObservedSpace;
-  unsigned long FunctionsObserverTag = 0;
-  unsigned long SpaceObserverTag = 0;
   vtkNew<vtkCallbackCommand> ModifiedForwarder;
+  unsigned long FunctionsObserverTag = 0;
   vtkTimeStamp TransferFunctionTime; // SetTransferFunction: not a shader change
   vtkTimeStamp ShaderRebuildTime;    // forces the superclass to rebuild (volume switch)
   bool ReportShaderConfiguration = false;
@@ -117,11 +91,6 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
     {
       this->TransferFunction->RemoveObserver(this->FunctionsObserverTag);
     }
-    if (this->ObservedSpace)
-    {
-      this->ObservedSpace->RemoveObserver(this->SpaceObserverTag);
-    }
-    this->ObservedSpace = nullptr;
     this->TransferFunction = functions;
     if (functions)
     {
@@ -300,10 +269,6 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     }
     return false;
   }
-  if (impl.ObservedSpace != tf->GetFeatureSpace())
-  {
-    impl.Observe(tf); // the set replaced its feature space object
-  }
   if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     static const char* const names[] = { "COMPOSITE_BLEND", "MAXIMUM_INTENSITY_BLEND",
@@ -371,7 +336,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
   else
   {
-    RemoveUniforms(uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(
+      uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
   }
 
   // Shader replacements of this volume, on every render.
