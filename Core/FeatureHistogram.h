@@ -140,8 +140,9 @@ SlabPartition MakeSlabPartition(int nz, std::int64_t voxelsPerSlice);
 /// Slab tables binned at once: min(threads, slabs) within the memory budget, >= 1.
 int ConcurrentSlabTables(int threads, int slabs, std::size_t bins);
 
-/// A Source has int Dims[3] and VisitRow(j, k, visit) calling
-/// visit(f0, f1, valid) for each voxel i of row (j, k) in order.
+/// A Source has int Dims[3] (the points it visits: a piece's owned points)
+/// and VisitRow(j, k, visit) calling visit(f0, f1, valid) for each voxel i of
+/// row (j, k) in order, except the points it leaves out (ghosts).
 template <typename Source>
 ETF_FORCE_INLINE void AccumulateRange(const Source& src, int kBegin, int kEnd, FeatureRange& range)
 {
@@ -278,33 +279,130 @@ void ComputeHistogram(const Source& src, const SlabPartition& slabs, const Histo
   }
 }
 
+/// The points a piece owns and bins: the index box [Begin, End) of a grid.
+/// The rest of the grid (a ghost layer) is read by the gradient only.
+struct PointBox
+{
+  int Begin[3] = { 0, 0, 0 };
+  int End[3] = { 0, 0, 0 };
+
+  /// The whole grid dims.
+  static PointBox Whole(const int dims[3])
+  {
+    PointBox box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.End[a] = std::max(dims[a], 0);
+    }
+    return box;
+  }
+  bool Empty() const { return !(this->End[0] > this->Begin[0] && this->End[1] > this->Begin[1] && this->End[2] > this->Begin[2]); }
+  /// Whether the box is empty or lies inside a grid of dims.
+  bool Inside(const int dims[3]) const
+  {
+    if (this->Empty())
+    {
+      return true;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Begin[a] < 0 || this->End[a] > dims[a])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  /// Points per axis (0 on every axis when empty).
+  void Size(int size[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      size[a] = this->Empty() ? 0 : this->End[a] - this->Begin[a];
+    }
+  }
+};
+
+/// Points to leave out entirely (not binned, not counted as skipped): those
+/// whose flag has a bit of Mask set, e.g. vtkGhostType & (DUPLICATEPOINT |
+/// HIDDENPOINT). Flags: one byte per grid point in scan order, or nullptr.
+struct PointFilter
+{
+  const unsigned char* Flags = nullptr;
+  unsigned char Mask = 0;
+  bool Active() const { return this->Flags != nullptr && this->Mask != 0; }
+};
+
+/// Calls visitRow(gridJ, gridK, iBegin, iEnd, visit) for row (j, k) of box,
+/// with visit wrapped to drop the points filter leaves out. A Source built on
+/// a grid uses it for VisitRow with Dims = the box's size.
+template <typename VisitGridRow, typename Visit>
+ETF_FORCE_INLINE void VisitBoxRow(const PointBox& box, const int gridDims[3], const PointFilter& filter, int j, int k,
+  VisitGridRow&& visitRow, Visit&& visit)
+{
+  const int gj = box.Begin[1] + j, gk = box.Begin[2] + k;
+  if (!filter.Active())
+  {
+    visitRow(gj, gk, box.Begin[0], box.End[0], visit);
+    return;
+  }
+  const unsigned char* flag =
+    filter.Flags + box.Begin[0] + static_cast<std::int64_t>(gridDims[0]) * (gj + static_cast<std::int64_t>(gridDims[1]) * gk);
+  const unsigned char mask = filter.Mask;
+  visitRow(gj, gk, box.Begin[0], box.End[0], [&](double f0, double f1, bool valid) {
+    if (!(*flag++ & mask))
+    {
+      visit(f0, f1, valid);
+    }
+  });
+}
+
 /// (value, gradient magnitude) straight from a strided array (FeatureSpace.h).
+/// Visits the points of Owned (Dims is its size; j and k of VisitRow count
+/// from its corner), the gradient reading the whole grid GridDims.
 template <typename T>
 struct ValueGradientSource
 {
   const T* Base = nullptr;
   std::int64_t Strides[3] = { 0, 0, 0 };
+  int GridDims[3] = { 0, 0, 0 };
   int Dims[3] = { 0, 0, 0 };
   double Factors[3] = { 0.0, 0.0, 0.0 };
+  PointBox Owned;
+  PointFilter Filter;
 
-  /// data: the first tuple; component c of numberOfComponents per tuple.
-  ValueGradientSource(const T* data, int numberOfComponents, int component, const int dims[3], const double spacing[3])
+  /// data: the first tuple; component c of numberOfComponents per tuple;
+  /// dims: the grid. owned must be empty or inside the grid (PointBox::Inside).
+  ValueGradientSource(const T* data, int numberOfComponents, int component, const int dims[3], const double spacing[3],
+    const PointBox& owned, const PointFilter& filter = PointFilter())
     : Base(data + component)
+    , Owned(owned)
+    , Filter(filter)
   {
     this->Strides[0] = numberOfComponents;
     this->Strides[1] = static_cast<std::int64_t>(numberOfComponents) * dims[0];
     this->Strides[2] = this->Strides[1] * dims[1];
     for (int a = 0; a < 3; ++a)
     {
-      this->Dims[a] = dims[a];
+      this->GridDims[a] = dims[a];
     }
+    owned.Size(this->Dims);
     CentralDifferenceFactors(spacing, this->Factors);
+  }
+  /// All points of the grid.
+  ValueGradientSource(const T* data, int numberOfComponents, int component, const int dims[3], const double spacing[3])
+    : ValueGradientSource(data, numberOfComponents, component, dims, spacing, PointBox::Whole(dims))
+  {
   }
 
   template <typename Visit>
   ETF_FORCE_INLINE void VisitRow(int j, int k, Visit&& visit) const
   {
-    ForEachVoxelInRow(this->Base, this->Strides, this->Dims, this->Factors, j, k, visit);
+    VisitBoxRow(this->Owned, this->GridDims, this->Filter, j, k,
+      [this](int gj, int gk, int i0, int i1, auto&& v) {
+        ForEachVoxelInRow(this->Base, this->Strides, this->GridDims, this->Factors, gj, gk, i0, i1, v);
+      },
+      visit);
   }
 };
 

@@ -107,30 +107,38 @@ bool ValueAndGradientMagnitude(const T* base, const std::int64_t strides[3], con
   return finite;
 }
 
-/// Visits every voxel of row (j, k): visit(value, gradientMagnitude, valid).
-/// Same numbers as ValueAndGradientMagnitude, with the clamping tests hoisted
-/// out of the interior of the row.
+/// Visits the voxels iBegin <= i < iEnd of row (j, k), in order:
+/// visit(value, gradientMagnitude, valid). (j, k) and i index the whole grid
+/// dims, which the gradient reads and clamps to, so a sub-range of a row (the
+/// points a piece owns, next to its ghost layer) gets the same numbers as the
+/// same voxels of the whole row. Same numbers as ValueAndGradientMagnitude,
+/// with the clamping tests hoisted out of the interior of the row.
 template <typename T, typename Visit>
 ETF_FORCE_INLINE void ForEachVoxelInRow(const T* base, const std::int64_t strides[3], const int dims[3],
-  const double factors[3], int j, int k, Visit&& visit)
+  const double factors[3], int j, int k, int iBegin, int iEnd, Visit&& visit)
 {
   const int nx = dims[0];
   double v, g;
   const bool interiorRow = j > 0 && j + 1 < dims[1] && k > 0 && k + 1 < dims[2] && nx >= 3;
   if (!interiorRow)
   {
-    for (int i = 0; i < nx; ++i)
+    for (int i = iBegin; i < iEnd; ++i)
     {
       const bool valid = ValueAndGradientMagnitude(base, strides, dims, factors, i, j, k, v, g);
       visit(v, g, valid);
     }
     return;
   }
-  bool valid = ValueAndGradientMagnitude(base, strides, dims, factors, 0, j, k, v, g);
-  visit(v, g, valid);
+  bool valid;
+  if (iBegin == 0 && iEnd > 0)
+  {
+    valid = ValueAndGradientMagnitude(base, strides, dims, factors, 0, j, k, v, g);
+    visit(v, g, valid);
+  }
   const T* row = base + strides[1] * j + strides[2] * k;
   const std::int64_t sx = strides[0], sy = strides[1], sz = strides[2];
-  for (int i = 1; i + 1 < nx; ++i)
+  const int interiorEnd = std::min(iEnd, nx - 1);
+  for (int i = std::max(iBegin, 1); i < interiorEnd; ++i)
   {
     const T* q = row + i * sx;
     const double lo[3] = { static_cast<double>(q[-sx]), static_cast<double>(q[-sy]), static_cast<double>(q[-sz]) };
@@ -149,8 +157,11 @@ ETF_FORCE_INLINE void ForEachVoxelInRow(const T* base, const std::int64_t stride
     }
     visit(v, g, valid);
   }
-  valid = ValueAndGradientMagnitude(base, strides, dims, factors, nx - 1, j, k, v, g);
-  visit(v, g, valid);
+  if (iEnd == nx && iBegin < nx)
+  {
+    valid = ValueAndGradientMagnitude(base, strides, dims, factors, nx - 1, j, k, v, g);
+    visit(v, g, valid);
+  }
 }
 
 /// Histogram bin of x on [minimum, maximum] with n equal bins: bin b holds

@@ -7,7 +7,13 @@
 // - the slab partition depends on nz only and covers it exactly, and slab
 //   tables merged in slab order give the same bits whatever order the slabs
 //   were binned in, on however many threads, and however many tables were in
-//   use (issue 8 item 7); every slab table is left zeroed for reuse.
+//   use (issue 8 item 7); every slab table is left zeroed for reuse;
+// - a piece (issue 11): ValueGradientSource over an owned box visits exactly
+//   the box's points with the features of the whole grid at those points
+//   (gradients reading the ghost layer, clamped only at the grid's border),
+//   two pieces' counts add up to the whole's, and points whose flags have a
+//   bit of the filter's mask are left out of the range and the counts (not
+//   counted as skipped) while other bits are binned.
 #include "FeatureHistogram.h"
 
 #include "etfTestUtilities.h"
@@ -256,6 +262,164 @@ void TestRange()
   etf::WidenDegenerateRange(constant);
   ETF_CHECK(constant[0] == 6.5 && constant[1] == 7.5);
 }
+// The whole grid's features by the plain definition (FeatureSpace.h).
+struct GridFeatures
+{
+  int Dims[3];
+  std::vector<double> Values, Gradients;
+  std::vector<bool> Valid;
+  GridFeatures(const std::vector<double>& v, const int dims[3], const double spacing[3])
+  {
+    std::copy_n(dims, 3, this->Dims);
+    double factors[3];
+    etf::CentralDifferenceFactors(spacing, factors);
+    auto at = [&](int i, int j, int k) { return v[i + dims[0] * (j + dims[1] * static_cast<std::size_t>(k))]; };
+    for (int k = 0; k < dims[2]; ++k)
+      for (int j = 0; j < dims[1]; ++j)
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          double g[3];
+          const bool ok = etf::ClampedCentralGradient(at, dims, factors, i, j, k, g);
+          this->Values.push_back(at(i, j, k));
+          this->Gradients.push_back(etf::GradientMagnitude(g[0], g[1], g[2]));
+          this->Valid.push_back(ok && std::isfinite(at(i, j, k)));
+        }
+  }
+  std::size_t Index(int i, int j, int k) const { return i + this->Dims[0] * (j + this->Dims[1] * static_cast<std::size_t>(k)); }
+};
+
+void TestOwnedBoxAndGhosts()
+{
+  const int dims[3] = { 9, 8, 7 };
+  const double spacing[3] = { 1.0, 0.5, 2.0 };
+  std::mt19937 random(3);
+  std::vector<double> values(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]);
+  for (double& v : values)
+  {
+    v = static_cast<double>(random() % 50);
+  }
+  values[13] = nan; // invalidates itself and its neighbours' gradients
+  const GridFeatures whole(values, dims, spacing);
+
+  // An interior box and boxes touching the grid's border on each side.
+  const int boxes[][6] = { { 2, 7, 1, 6, 1, 6 }, { 0, 4, 0, 8, 0, 7 }, { 4, 9, 0, 8, 0, 7 }, { 3, 9, 5, 8, 6, 7 },
+    { 0, 1, 0, 1, 0, 1 }, { 8, 9, 7, 8, 3, 4 } };
+  for (const auto& b : boxes)
+  {
+    etf::PointBox box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Begin[a] = b[2 * a];
+      box.End[a] = b[2 * a + 1];
+    }
+    ETF_CHECK(box.Inside(dims) && !box.Empty());
+    const etf::ValueGradientSource<double> src(values.data(), 1, 0, dims, spacing, box);
+    ETF_CHECK(src.Dims[0] == b[1] - b[0] && src.Dims[1] == b[3] - b[2] && src.Dims[2] == b[5] - b[4]);
+    std::size_t visited = 0, mismatches = 0;
+    for (int k = 0; k < src.Dims[2]; ++k)
+      for (int j = 0; j < src.Dims[1]; ++j)
+      {
+        int i = 0;
+        src.VisitRow(j, k, [&](double f0, double f1, bool ok) {
+          const std::size_t p = whole.Index(b[0] + i, b[2] + j, b[4] + k);
+          const bool same = ok == whole.Valid[p] && (!ok || (f0 == whole.Values[p] && f1 == whole.Gradients[p]));
+          mismatches += same ? 0 : 1;
+          ++visited;
+          ++i;
+        });
+      }
+    ETF_CHECK(visited == static_cast<std::size_t>(src.Dims[0]) * src.Dims[1] * src.Dims[2] && mismatches == 0);
+  }
+  etf::PointBox outside;
+  outside.End[0] = 10;
+  outside.End[1] = outside.End[2] = 1;
+  ETF_CHECK(!outside.Inside(dims));
+  etf::PointBox empty;
+  empty.Begin[0] = 3;
+  empty.End[0] = 3;
+  empty.End[1] = empty.End[2] = 5;
+  int size[3];
+  empty.Size(size);
+  ETF_CHECK(empty.Empty() && empty.Inside(dims) && size[0] == 0 && size[1] == 0 && size[2] == 0);
+
+  // Two pieces split at i = 4 add up to the whole, bin for bin.
+  etf::HistogramAxis axes[2];
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 49.0, 7, axes[0]) == etf::HistogramProblem::None);
+  ETF_CHECK(etf::MakeHistogramAxis(0.0, 20.0, 5, axes[1]) == etf::HistogramProblem::None);
+  auto binBox = [&](const etf::PointBox& box, const etf::PointFilter& filter) {
+    const etf::ValueGradientSource<double> src(values.data(), 1, 0, dims, spacing, box, filter);
+    etf::HistogramTable t;
+    etf::ComputeHistogram(src, etf::MakeSlabPartition(src.Dims[2], src.Dims[0] * src.Dims[1]), axes, 2, t, Threaded,
+      [](double) {});
+    return t;
+  };
+  etf::PointBox left = etf::PointBox::Whole(dims), right = etf::PointBox::Whole(dims);
+  left.End[0] = 4;
+  right.Begin[0] = 4;
+  const etf::HistogramTable all = binBox(etf::PointBox::Whole(dims), etf::PointFilter());
+  const etf::HistogramTable l = binBox(left, etf::PointFilter()), r = binBox(right, etf::PointFilter());
+  bool added = l.Skipped + r.Skipped == all.Skipped && l.OutOfRange + r.OutOfRange == all.OutOfRange;
+  for (std::size_t c = 0; c < all.Counts.size(); ++c)
+  {
+    added = added && l.Counts[c] + r.Counts[c] == all.Counts[c];
+  }
+  ETF_CHECK(added && all.Skipped == 6); // the NaN (k = 0) and its five neighbours
+
+  // Flags: bits 1 and 2 in the mask leave points out, bit 4 does not.
+  std::vector<unsigned char> flags(values.size(), 0);
+  for (std::size_t p = 0; p < flags.size(); ++p)
+  {
+    flags[p] = static_cast<unsigned char>(random() % 4 == 0 ? 1u << (random() % 3) : 0u);
+  }
+  flags[13] = 1; // the NaN point itself is a ghost: not skipped
+  etf::PointFilter filter;
+  filter.Flags = flags.data();
+  filter.Mask = 3;
+  const etf::HistogramTable masked = binBox(etf::PointBox::Whole(dims), filter);
+  std::vector<std::int64_t> expected(all.Counts.size(), 0);
+  std::int64_t skipped = 0, outOfRange = 0, left0 = 0;
+  etf::FeatureRange expectedRange;
+  for (std::size_t p = 0; p < values.size(); ++p)
+  {
+    if (flags[p] & 3)
+    {
+      ++left0;
+      continue;
+    }
+    if (!whole.Valid[p])
+    {
+      ++skipped;
+      continue;
+    }
+    ++expectedRange.Valid;
+    const double f[2] = { whole.Values[p], whole.Gradients[p] };
+    for (int a = 0; a < 2; ++a)
+    {
+      expectedRange.Minimum[a] = std::min(expectedRange.Minimum[a], f[a]);
+      expectedRange.Maximum[a] = std::max(expectedRange.Maximum[a], f[a]);
+    }
+    const int b0 = axes[0].Index(f[0]), b1 = axes[1].Index(f[1]);
+    if (b0 < 0 || b1 < 0)
+    {
+      ++outOfRange;
+      continue;
+    }
+    ++expected[b0 + axes[0].Bins * b1];
+  }
+  ETF_CHECK(left0 > 20 && masked.Counts == expected && masked.Skipped == skipped && masked.OutOfRange == outOfRange);
+  std::cout << "pieces: skipped " << skipped << " of " << all.Skipped << ", out of range " << outOfRange << ", left out " << left0 << "\n";
+  ETF_CHECK(skipped < all.Skipped && outOfRange > 0); // the NaN point itself is left out, not skipped
+  const etf::ValueGradientSource<double> maskedSource(values.data(), 1, 0, dims, spacing, etf::PointBox::Whole(dims), filter);
+  const etf::FeatureRange range = etf::ComputeFeatureRange(maskedSource, etf::SlabPartition{ 7, 3 }, Threaded);
+  ETF_CHECK(range.Valid == expectedRange.Valid && range.Skipped == skipped);
+  for (int a = 0; a < 2; ++a)
+  {
+    ETF_CHECK(range.Minimum[a] == expectedRange.Minimum[a] && range.Maximum[a] == expectedRange.Maximum[a]);
+  }
+  // Mask 0 (or no flags): every point.
+  filter.Mask = 0;
+  ETF_CHECK(binBox(etf::PointBox::Whole(dims), filter).Counts == all.Counts);
+}
 } // namespace
 
 int main()
@@ -265,5 +429,6 @@ int main()
   TestSlabsAndDeterminism();
   TestMergeAndClear();
   TestRange();
+  TestOwnedBoxAndGhosts();
   return ETF_TEST_RESULT();
 }

@@ -1,6 +1,7 @@
 #include "vtkETFFeatureHistogram.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkIdTypeArray.h"
@@ -13,6 +14,7 @@
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "FeatureHistogram.h"
 
@@ -26,6 +28,9 @@
 
 vtkStandardNewMacro(vtkETFFeatureHistogram);
 
+static_assert((vtkDataSetAttributes::DUPLICATEPOINT | vtkDataSetAttributes::HIDDENPOINT) == 3,
+  "the initial GhostPointMask in the header is DUPLICATEPOINT | HIDDENPOINT");
+
 namespace
 {
 // Any two arrays / components (or tuple magnitudes); datasets in this mode are
@@ -34,7 +39,10 @@ struct TwoFieldSource
 {
   vtkDataArray* Arrays[2];
   int Components[2];
-  int Dims[3];
+  int GridDims[3];
+  int Dims[3]; // of Owned
+  etf::PointBox Owned;
+  etf::PointFilter Filter;
 
   static double FeatureOf(vtkDataArray* array, int component, vtkIdType id)
   {
@@ -54,13 +62,29 @@ struct TwoFieldSource
   template <typename Visit>
   void VisitRow(int j, int k, Visit&& visit) const
   {
-    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * (j + static_cast<vtkIdType>(this->Dims[1]) * k);
-    for (int i = 0; i < this->Dims[0]; ++i)
-    {
-      const double f0 = FeatureOf(this->Arrays[0], this->Components[0], row + i);
-      const double f1 = FeatureOf(this->Arrays[1], this->Components[1], row + i);
-      visit(f0, f1, std::isfinite(f0) && std::isfinite(f1));
-    }
+    etf::VisitBoxRow(this->Owned, this->GridDims, this->Filter, j, k,
+      [this](int gj, int gk, int i0, int i1, auto&& v) {
+        const vtkIdType row =
+          static_cast<vtkIdType>(this->GridDims[0]) * (gj + static_cast<vtkIdType>(this->GridDims[1]) * gk);
+        for (int i = i0; i < i1; ++i)
+        {
+          const double f0 = FeatureOf(this->Arrays[0], this->Components[0], row + i);
+          const double f1 = FeatureOf(this->Arrays[1], this->Components[1], row + i);
+          v(f0, f1, std::isfinite(f0) && std::isfinite(f1));
+        }
+      },
+      visit);
+  }
+};
+
+// A piece without points: its (empty) range and counts still go through
+// the reduction hooks, so that every piece of a distributed run takes part.
+struct EmptySource
+{
+  int Dims[3] = { 0, 0, 0 };
+  template <typename Visit>
+  void VisitRow(int, int, Visit&&) const
+  {
   }
 };
 
@@ -80,6 +104,10 @@ struct vtkETFFeatureHistogram::Internals
     etf::HistogramTable Table;
     // The feature space as executed: the array read named, labels set.
     vtkNew<vtkETFFeatureSpace> Space;
+    // The points this piece bins (in the input's grid) and those it leaves out.
+    etf::PointBox Owned;
+    etf::PointFilter Filter;
+    bool EmptyPiece = false;
   };
 
   // vtkSMPTools::For for the Core kernel's steps (Core/FeatureHistogram.h).
@@ -99,7 +127,14 @@ struct vtkETFFeatureHistogram::Internals
     if (rangeComputed && range.Empty())
     {
       self->NumberOfSkippedVoxels = range.Skipped;
-      vtkErrorWithObjectMacro(self, "No valid voxel: all " << range.Skipped << " voxels skipped as non-finite.");
+      if (r.EmptyPiece && range.Skipped == 0)
+      {
+        vtkErrorWithObjectMacro(self, "The input image has an empty extent (no point to bin).");
+      }
+      else
+      {
+        vtkErrorWithObjectMacro(self, "No valid voxel: all " << range.Skipped << " voxels skipped as non-finite.");
+      }
       return false;
     }
     for (int a = 0; a < 2; ++a)
@@ -198,7 +233,8 @@ struct vtkETFFeatureHistogram::Internals
     switch (values->GetDataType())
     {
       vtkTemplateMacro(return Run(self,
-        etf::ValueGradientSource<VTK_TT>(static_cast<const VTK_TT*>(values->GetVoidPointer(0)), nc, c, dims, spacing),
+        etf::ValueGradientSource<VTK_TT>(
+          static_cast<const VTK_TT*>(values->GetVoidPointer(0)), nc, c, dims, spacing, r.Owned, r.Filter),
         r));
     }
     vtkErrorWithObjectMacro(self, "Unsupported value array type " << values->GetDataTypeAsString() << ".");
@@ -208,7 +244,10 @@ struct vtkETFFeatureHistogram::Internals
   static bool TwoFields(vtkETFFeatureHistogram* self, vtkImageData* input, Result& r)
   {
     TwoFieldSource src;
-    input->GetDimensions(src.Dims);
+    input->GetDimensions(src.GridDims);
+    src.Owned = r.Owned;
+    src.Filter = r.Filter;
+    r.Owned.Size(src.Dims);
     for (int a = 0; a < 2; ++a)
     {
       const std::string name = self->FeatureSpace->GetArrayName(a);
@@ -236,9 +275,56 @@ struct vtkETFFeatureHistogram::Internals
     return Run(self, src, r);
   }
 
+  // The points to bin: OwnedExtent (when used) as a box of the input's grid,
+  // and the points vtkGhostType leaves out. False after an error.
+  static bool SetUpPiece(vtkETFFeatureHistogram* self, vtkImageData* input, Result& r)
+  {
+    int dims[3], extent[6];
+    input->GetDimensions(dims);
+    input->GetExtent(extent);
+    r.Owned = etf::PointBox::Whole(dims);
+    if (self->UseOwnedExtent)
+    {
+      const int* o = self->OwnedExtent;
+      for (int a = 0; a < 3; ++a)
+      {
+        r.Owned.Begin[a] = o[2 * a] - extent[2 * a];
+        r.Owned.End[a] = o[2 * a + 1] + 1 - extent[2 * a];
+      }
+      if (!r.Owned.Inside(dims))
+      {
+        vtkErrorWithObjectMacro(self, "OwnedExtent (" << o[0] << ", " << o[1] << ", " << o[2] << ", " << o[3] << ", "
+                                                      << o[4] << ", " << o[5] << ") is not inside the input extent ("
+                                                      << extent[0] << ", " << extent[1] << ", " << extent[2] << ", "
+                                                      << extent[3] << ", " << extent[4] << ", " << extent[5] << ").");
+        return false;
+      }
+    }
+    r.EmptyPiece = r.Owned.Empty() || input->GetNumberOfPoints() < 1;
+    vtkDataArray* ghosts = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+    if (ghosts && self->GhostPointMask != 0 && !r.EmptyPiece)
+    {
+      vtkUnsignedCharArray* flags = vtkUnsignedCharArray::SafeDownCast(ghosts);
+      if (!flags || flags->GetNumberOfComponents() != 1 || flags->GetNumberOfTuples() != input->GetNumberOfPoints())
+      {
+        vtkErrorWithObjectMacro(self, "The point array " << vtkDataSetAttributes::GhostArrayName()
+                                                         << " must be unsigned char, one component, one tuple per point.");
+        return false;
+      }
+      r.Filter.Flags = flags->GetPointer(0);
+      r.Filter.Mask = static_cast<unsigned char>(self->GhostPointMask);
+    }
+    return true;
+  }
+
   // The feature source of the mode, then the two steps.
   static bool Compute(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector, Result& r)
   {
+    if (r.EmptyPiece)
+    {
+      ResolveFeatureSpace(self, nullptr, r.Space);
+      return Run(self, EmptySource(), r);
+    }
     if (self->FeatureSpace->GetMode() == vtkETFFeatureSpace::TWO_FIELDS)
     {
       ResolveFeatureSpace(self, nullptr, r.Space);
@@ -435,6 +521,16 @@ void vtkETFFeatureHistogram::GetUsedRange(int axis, double range[2])
   std::copy_n(this->GetUsedRange(axis), 2, range);
 }
 
+void vtkETFFeatureHistogram::SetGhostPointMask(int mask)
+{
+  mask = std::min(std::max(mask, 0), 255); // the flags are bytes
+  if (this->GhostPointMask != mask)
+  {
+    this->GhostPointMask = mask;
+    this->Modified();
+  }
+}
+
 vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
@@ -525,20 +621,19 @@ int vtkETFFeatureHistogram::RequestData(
                                   << etf::DescribeHistogramProblem(bins) << "; nothing was allocated.");
     return 0;
   }
-  int dims[3];
-  input->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || input->GetNumberOfPoints() < 1)
+  Internals::Result result;
+  if (!Internals::SetUpPiece(this, input, result))
   {
-    vtkErrorMacro("The input image has an empty extent.");
     return 0;
   }
-  if (input->GetNumberOfPoints() < 2)
+  // An empty piece goes on: it takes part in the reductions (ReduceFeatureRange,
+  // ReduceHistogram); the serial filter reports the empty extent after them.
+  if (input->GetNumberOfPoints() == 1 && !result.EmptyPiece)
   {
     vtkErrorMacro("The input image has a single voxel: no distribution to histogram.");
     return 0;
   }
 
-  Internals::Result result;
   try
   {
     if (!Internals::Compute(this, input, inputVector, result))
@@ -556,6 +651,14 @@ int vtkETFFeatureHistogram::RequestData(
     this->NumberOfNonEmptyBins = 0;
     vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
                                                       << " bins; use fewer bins.");
+    return 0;
+  }
+  if (this->NumberOfNonEmptyBins == 0 && result.EmptyPiece && this->NumberOfSkippedVoxels == 0 &&
+    this->NumberOfOutOfRangeVoxels == 0)
+  {
+    image->Initialize();
+    samples->Initialize();
+    vtkErrorMacro("The input image has an empty extent (no point to bin).");
     return 0;
   }
   if (this->NumberOfNonEmptyBins == 0)
@@ -585,6 +688,10 @@ void vtkETFFeatureHistogram::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "Range[" << a << "]: " << this->Range[a][0] << " " << this->Range[a][1] << "\n";
     os << indent << "UsedRange[" << a << "]: " << this->UsedRange[a][0] << " " << this->UsedRange[a][1] << "\n";
   }
+  os << indent << "UseOwnedExtent: " << (this->UseOwnedExtent ? "On" : "Off") << "\n";
+  os << indent << "OwnedExtent: " << this->OwnedExtent[0] << " " << this->OwnedExtent[1] << " " << this->OwnedExtent[2]
+     << " " << this->OwnedExtent[3] << " " << this->OwnedExtent[4] << " " << this->OwnedExtent[5] << "\n";
+  os << indent << "GhostPointMask: " << this->GhostPointMask << "\n";
   os << indent << "BinWidths: " << this->BinWidths[0] << " " << this->BinWidths[1] << "\n";
   os << indent << "NumberOfSkippedVoxels: " << this->NumberOfSkippedVoxels << "\n";
   os << indent << "NumberOfOutOfRangeVoxels: " << this->NumberOfOutOfRangeVoxels << "\n";

@@ -43,11 +43,17 @@
  * whatever the number of threads (vtkSMPTools): the z-slices are binned in
  * fixed slabs whose sums are added in slab order (Core/FeatureHistogram.h).
  *
- * Distributed use (for later, issue 11): the range and the counts are
- * separate steps with a hook after each (ReduceFeatureRange,
- * ReduceHistogram), so a parallel subclass can reduce the ranges (min/max,
- * exact) before binning and the counts (exact) and sums after. It must also
- * leave out ghost points so that each point is counted once.
+ * Distributed use (issue 11): the range and the counts are separate steps
+ * with a hook after each (ReduceFeatureRange, ReduceHistogram), so a
+ * parallel subclass can reduce the ranges (min/max, exact) before binning
+ * and the counts (exact) and sums after. Each point is counted once by
+ * binning only the points a piece owns: OwnedExtent (with UseOwnedExtent
+ * on) restricts both steps to a sub-extent of the input while the gradient
+ * still reads the whole input extent (the ghost layer included), and points
+ * whose vtkGhostType flags have a bit of GhostPointMask set (initially
+ * DUPLICATEPOINT | HIDDENPOINT) are left out of both steps. A piece with no
+ * point to bin still calls both hooks; only when the reduced result is empty
+ * is the execution an error.
  */
 #ifndef vtkETFFeatureHistogram_h
 #define vtkETFFeatureHistogram_h
@@ -133,6 +139,41 @@ public:
   /** Non-empty bins at the last execution (the rows of port 1). */
   vtkGetMacro(NumberOfNonEmptyBins, vtkIdType);
 
+  /**
+   * Bin only the points of OwnedExtent (UseOwnedExtent on; initially off: all
+   * points of the input). The extent is in the input's structured
+   * coordinates, as vtkImageData::GetExtent, and must lie inside the input's
+   * extent (else an error) or be empty (min > max on an axis: a piece that
+   * owns no point, which still takes part in the reduction hooks). The
+   * gradient of an owned point next to the extent's border reads the input's
+   * points beyond it (the ghost layer), so a piece's histogram is that of the
+   * same points in the whole volume.
+   */
+  vtkSetVector6Macro(OwnedExtent, int);
+  /** The owned extent (used when UseOwnedExtent is on). */
+  vtkGetVector6Macro(OwnedExtent, int);
+  /** Whether OwnedExtent restricts the points binned. Initially off. */
+  vtkSetMacro(UseOwnedExtent, bool);
+  /** Whether OwnedExtent restricts the points binned. */
+  vtkGetMacro(UseOwnedExtent, bool);
+  /** Turn UseOwnedExtent on. */
+  virtual void UseOwnedExtentOn() { this->SetUseOwnedExtent(true); }
+  /** Turn UseOwnedExtent off: all points of the input are binned. */
+  virtual void UseOwnedExtentOff() { this->SetUseOwnedExtent(false); }
+
+  /**
+   * Points whose vtkGhostType point flags (the input's
+   * vtkDataSetAttributes::GhostArrayName() array, used automatically when
+   * present; it must be unsigned char, one per point) have a bit of this mask
+   * set are left out of the range and the counts: not binned, not counted
+   * as skipped. Initially vtkDataSetAttributes::DUPLICATEPOINT |
+   * HIDDENPOINT (3); 0 ignores the array. Their values are still read by
+   * their neighbours' gradients.
+   */
+  void SetGhostPointMask(int mask);
+  /** The vtkGhostType bits that leave a point out. */
+  vtkGetMacro(GhostPointMask, int);
+
   /** The weighted samples of port 1. */
   vtkTable* GetSamplesOutput();
 
@@ -175,6 +216,9 @@ protected:
   vtkIdType NumberOfSkippedVoxels = 0;
   vtkIdType NumberOfOutOfRangeVoxels = 0;
   vtkIdType NumberOfNonEmptyBins = 0;
+  int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  bool UseOwnedExtent = false;
+  int GhostPointMask = 3; // vtkDataSetAttributes::DUPLICATEPOINT | HIDDENPOINT
   vtkSmartPointer<vtkETFFeatureSpace> FeatureSpace;
   vtkSmartPointer<vtkETFFeatureSpace> UsedFeatureSpace;
 

@@ -11,7 +11,16 @@
 //   with NaN indices, fitted 0 components and only warned); SetRange with an
 //   overflowing width is refused;
 // - the reduction hooks a distributed subclass overrides (issue 11) are
-//   called between the range and the count steps, with this piece's data.
+//   called between the range and the count steps, with this piece's data;
+// - pieces (issue 11): with OwnedExtent on a piece that holds one ghost layer,
+//   the counts, the centroids and the automatic range are those of the owned
+//   points of the whole volume (brute force with the whole volume's
+//   neighbours), and two pieces add up to the whole bin for bin; points that
+//   vtkGhostType marks DUPLICATEPOINT or HIDDENPOINT are left out of the range
+//   and the counts (other bits are not), and a ghost layer marked so gives the
+//   same histogram bit for bit as the owned extent; a piece that owns no point
+//   still calls both hooks and gets the other pieces' histogram; an owned
+//   extent outside the input and a vtkGhostType of the wrong type are errors.
 #include "vtkETFFeatureHistogram.h"
 
 #include "vtkDataArray.h"
@@ -24,12 +33,14 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "etfMessageObserver.h"
 #include "etfTestUtilities.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <random>
@@ -375,6 +386,377 @@ void TestReductionHooks()
     ETF_CHECK(c == std::round(c) && c >= 0.0 && c <= 4.0);
   }
 }
+//------------------------------------------------------------------------------
+// Pieces: a copy of the extent ext of whole (same spacing and origin).
+vtkSmartPointer<vtkImageData> CopyExtent(vtkImageData* whole, const int ext[6])
+{
+  auto piece = vtkSmartPointer<vtkImageData>::New();
+  piece->SetExtent(const_cast<int*>(ext));
+  piece->SetSpacing(whole->GetSpacing());
+  piece->SetOrigin(whole->GetOrigin());
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("v");
+  values->SetNumberOfTuples(piece->GetNumberOfPoints());
+  for (int k = ext[4]; k <= ext[5]; ++k)
+    for (int j = ext[2]; j <= ext[3]; ++j)
+      for (int i = ext[0]; i <= ext[1]; ++i)
+      {
+        int ijk[3] = { i, j, k };
+        values->SetValue(piece->ComputePointId(ijk), whole->GetPointData()->GetScalars()->GetComponent(whole->ComputePointId(ijk), 0));
+      }
+  piece->GetPointData()->SetScalars(values);
+  return piece;
+}
+
+// Records this piece's range and table in the hooks (no reduction).
+class RecordingHistogram : public vtkETFFeatureHistogram
+{
+public:
+  static RecordingHistogram* New();
+  vtkTypeMacro(RecordingHistogram, vtkETFFeatureHistogram);
+  double Minimum[2], Maximum[2];
+  std::int64_t Valid = 0, Skipped = 0, OutOfRange = 0;
+  std::vector<std::int64_t> Counts;
+  std::vector<double> Sums;
+
+protected:
+  bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid) override
+  {
+    std::copy_n(minimum, 2, this->Minimum);
+    std::copy_n(maximum, 2, this->Maximum);
+    this->Valid = valid;
+    return true;
+  }
+  bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
+    std::int64_t& outOfRange) override
+  {
+    this->Counts.assign(counts, counts + bins);
+    this->Sums.assign(sums, sums + 2 * bins);
+    this->Skipped = skipped;
+    this->OutOfRange = outOfRange;
+    return true;
+  }
+};
+vtkStandardNewMacro(RecordingHistogram);
+
+// Adds one other piece (a RecordingHistogram's record) in the hooks.
+class AddingHistogram : public vtkETFFeatureHistogram
+{
+public:
+  static AddingHistogram* New();
+  vtkTypeMacro(AddingHistogram, vtkETFFeatureHistogram);
+  RecordingHistogram* Other = nullptr;
+  int RangeCalls = 0, HistogramCalls = 0;
+  std::int64_t LocalValid = -1;
+
+protected:
+  bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid) override
+  {
+    ++this->RangeCalls;
+    this->LocalValid = valid;
+    for (int a = 0; a < 2; ++a)
+    {
+      minimum[a] = std::min(minimum[a], this->Other->Minimum[a]);
+      maximum[a] = std::max(maximum[a], this->Other->Maximum[a]);
+    }
+    valid += this->Other->Valid;
+    return true;
+  }
+  bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
+    std::int64_t& outOfRange) override
+  {
+    ++this->HistogramCalls;
+    ETF_CHECK(bins == static_cast<std::int64_t>(this->Other->Counts.size()));
+    for (std::int64_t b = 0; b < bins && b < static_cast<std::int64_t>(this->Other->Counts.size()); ++b)
+    {
+      counts[b] += this->Other->Counts[b];
+      sums[2 * b] += this->Other->Sums[2 * b];
+      sums[2 * b + 1] += this->Other->Sums[2 * b + 1];
+    }
+    skipped += this->Other->Skipped;
+    outOfRange += this->Other->OutOfRange;
+    return true;
+  }
+};
+vtkStandardNewMacro(AddingHistogram);
+
+// Brute force over the points of `owned` (whole-volume indices) that flags
+// (nullptr: none) do not mark with a bit of mask: counts and sums per bin
+// with the given range, and the features' range.
+struct BruteForce
+{
+  std::vector<double> Counts, Sums0, Sums1;
+  double Minimum[2] = { 1e300, 1e300 }, Maximum[2] = { -1e300, -1e300 };
+  BruteForce(vtkImageData* whole, const int owned[6], const int n[2], const double range[2][2],
+    vtkImageData* flagged = nullptr, int mask = 0)
+    : Counts(n[0] * n[1], 0.0)
+    , Sums0(n[0] * n[1], 0.0)
+    , Sums1(n[0] * n[1], 0.0)
+  {
+    int d[3];
+    whole->GetDimensions(d);
+    vtkDataArray* values = whole->GetPointData()->GetScalars();
+    vtkDataArray* flags = flagged ? flagged->GetPointData()->GetArray("vtkGhostType") : nullptr;
+    for (int k = owned[4]; k <= owned[5]; ++k)
+      for (int j = owned[2]; j <= owned[3]; ++j)
+        for (int i = owned[0]; i <= owned[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          if (flags && (static_cast<int>(flags->GetComponent(flagged->ComputePointId(ijk), 0)) & mask))
+          {
+            continue;
+          }
+          const double f[2] = { values->GetComponent(whole->ComputePointId(ijk), 0),
+            GradientMagnitude(values, d, whole->GetSpacing(), i, j, k) };
+          int b[2];
+          for (int a = 0; a < 2; ++a)
+          {
+            this->Minimum[a] = std::min(this->Minimum[a], f[a]);
+            this->Maximum[a] = std::max(this->Maximum[a], f[a]);
+            b[a] = static_cast<int>(std::floor((f[a] - range[a][0]) * (n[a] / (range[a][1] - range[a][0]))));
+            b[a] = std::min(b[a], n[a] - 1);
+          }
+          if (b[0] < 0 || b[1] < 0 || f[0] > range[0][1] || f[1] > range[1][1])
+          {
+            continue;
+          }
+          const int bin = b[0] + n[0] * b[1];
+          this->Counts[bin] += 1.0;
+          this->Sums0[bin] += f[0];
+          this->Sums1[bin] += f[1];
+        }
+  }
+};
+
+// The histogram output (counts) and the samples (centroids) against a brute force.
+void CheckAgainst(vtkETFFeatureHistogram* h, const BruteForce& reference)
+{
+  vtkDataArray* counts = h->GetOutput()->GetPointData()->GetScalars();
+  ETF_CHECK(counts && counts->GetNumberOfTuples() == static_cast<vtkIdType>(reference.Counts.size()));
+  if (!counts || counts->GetNumberOfTuples() != static_cast<vtkIdType>(reference.Counts.size()))
+  {
+    return;
+  }
+  std::size_t countMismatches = 0, centroidMismatches = 0;
+  vtkTable* samples = h->GetSamplesOutput();
+  vtkIdType row = 0;
+  for (std::size_t b = 0; b < reference.Counts.size(); ++b)
+  {
+    countMismatches += counts->GetComponent(b, 0) == reference.Counts[b] ? 0 : 1;
+    if (reference.Counts[b] > 0 && row < samples->GetNumberOfRows())
+    {
+      const double c0 = reference.Sums0[b] / reference.Counts[b], c1 = reference.Sums1[b] / reference.Counts[b];
+      const bool same = samples->GetValueByName(row, "Bin").ToLongLong() == static_cast<long long>(b) &&
+        std::abs(samples->GetValueByName(row, "Centroid0").ToDouble() - c0) <= 1e-12 * (1 + std::abs(c0)) &&
+        std::abs(samples->GetValueByName(row, "Centroid1").ToDouble() - c1) <= 1e-12 * (1 + std::abs(c1));
+      centroidMismatches += same ? 0 : 1;
+      ++row;
+    }
+  }
+  ETF_CHECK(countMismatches == 0 && centroidMismatches == 0 && row == samples->GetNumberOfRows());
+}
+
+bool SameOutputs(vtkETFFeatureHistogram* a, vtkETFFeatureHistogram* b)
+{
+  vtkDataArray* ca = a->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* cb = b->GetOutput()->GetPointData()->GetScalars();
+  vtkTable* sa = a->GetSamplesOutput();
+  vtkTable* sb = b->GetSamplesOutput();
+  if (!ca || !cb || ca->GetNumberOfTuples() != cb->GetNumberOfTuples() || sa->GetNumberOfRows() != sb->GetNumberOfRows())
+  {
+    return false;
+  }
+  for (vtkIdType t = 0; t < ca->GetNumberOfTuples(); ++t)
+  {
+    if (ca->GetComponent(t, 0) != cb->GetComponent(t, 0))
+    {
+      return false;
+    }
+  }
+  for (vtkIdType r = 0; r < sa->GetNumberOfRows(); ++r)
+  {
+    for (const char* column : { "Centroid0", "Centroid1", "Count" })
+    {
+      const double x = sa->GetValueByName(r, column).ToDouble(), y = sb->GetValueByName(r, column).ToDouble();
+      if (std::memcmp(&x, &y, sizeof(double)) != 0)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void TestPieces()
+{
+  const int d[3] = { 12, 10, 8 };
+  const double h[3] = { 1.0, 0.5, 2.0 };
+  auto whole = MakeVolume(d, h, "v");
+  std::mt19937 random(17);
+  for (vtkIdType p = 0; p < whole->GetNumberOfPoints(); ++p)
+  {
+    whole->GetPointData()->GetScalars()->SetComponent(p, 0, static_cast<double>(random() % 40) + 0.25 * (p % 3));
+  }
+  const int n[2] = { 11, 9 };
+  vtkNew<vtkETFFeatureHistogram> reference;
+  reference->SetInputData(whole);
+  reference->SetNumberOfBins(n[0], n[1]);
+  reference->Update();
+  double range[2][2];
+  reference->GetUsedRange(0, range[0]);
+  reference->GetUsedRange(1, range[1]);
+
+  // Piece A owns i in [0, 5] and holds the ghost column i = 6; piece B owns [6, 11] and holds i = 5.
+  const int ownedA[6] = { 0, 5, 0, 9, 0, 7 }, extentA[6] = { 0, 6, 0, 9, 0, 7 };
+  const int ownedB[6] = { 6, 11, 0, 9, 0, 7 }, extentB[6] = { 5, 11, 0, 9, 0, 7 };
+  auto pieceA = CopyExtent(whole, extentA);
+  auto pieceB = CopyExtent(whole, extentB);
+  vtkNew<vtkETFFeatureHistogram> a, b;
+  a->SetInputData(pieceA);
+  b->SetInputData(pieceB);
+  a->SetOwnedExtent(const_cast<int*>(ownedA));
+  b->SetOwnedExtent(const_cast<int*>(ownedB));
+  a->UseOwnedExtentOn();
+  b->UseOwnedExtentOn();
+  for (vtkETFFeatureHistogram* piece : { a.Get(), b.Get() })
+  {
+    piece->SetNumberOfBins(n[0], n[1]);
+    piece->SetRange(0, range[0][0], range[0][1]);
+    piece->SetRange(1, range[1][0], range[1][1]);
+    piece->Update();
+  }
+  CheckAgainst(a, BruteForce(whole, ownedA, n, range));
+  CheckAgainst(b, BruteForce(whole, ownedB, n, range));
+  vtkDataArray* cw = reference->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* ca = a->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* cb = b->GetOutput()->GetPointData()->GetScalars();
+  std::size_t notAdded = 0;
+  for (vtkIdType t = 0; cw && ca && cb && t < cw->GetNumberOfTuples(); ++t)
+  {
+    notAdded += ca->GetComponent(t, 0) + cb->GetComponent(t, 0) == cw->GetComponent(t, 0) ? 0 : 1;
+  }
+  ETF_CHECK(cw && ca && cb && notAdded == 0);
+
+  // The automatic range of a piece is that of its owned points only.
+  a->SetAutomaticRange(0, true);
+  a->SetAutomaticRange(1, true);
+  a->Update();
+  const BruteForce ownedRange(whole, ownedA, n, range);
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    ETF_CHECK(a->GetUsedRange(axis)[0] == ownedRange.Minimum[axis] && a->GetUsedRange(axis)[1] == ownedRange.Maximum[axis]);
+  }
+  double rangeA[2][2];
+  a->GetUsedRange(0, rangeA[0]);
+  a->GetUsedRange(1, rangeA[1]);
+  CheckAgainst(a, BruteForce(whole, ownedA, n, rangeA));
+
+  // vtkGhostType: the ghost column marked DUPLICATEPOINT gives the owned extent's histogram bit for bit.
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(pieceA->GetNumberOfPoints());
+  ghosts->Fill(0);
+  for (int k = 0; k <= 7; ++k)
+    for (int j = 0; j <= 9; ++j)
+    {
+      int ijk[3] = { 6, j, k };
+      ghosts->SetValue(pieceA->ComputePointId(ijk), vtkDataSetAttributes::DUPLICATEPOINT);
+    }
+  auto flaggedA = CopyExtent(whole, extentA);
+  flaggedA->GetPointData()->AddArray(ghosts);
+  vtkNew<vtkETFFeatureHistogram> g;
+  g->SetInputData(flaggedA);
+  g->SetNumberOfBins(n[0], n[1]);
+  g->Update();
+  ETF_CHECK(SameOutputs(g, a));
+  ETF_CHECK(g->GetUsedRange(1)[1] == a->GetUsedRange(1)[1] && g->GetNumberOfSkippedVoxels() == 0);
+
+  // HIDDENPOINT is left out too, another bit (here 4) is not; the range follows.
+  for (vtkIdType p = 0; p < flaggedA->GetNumberOfPoints(); ++p)
+  {
+    if (ghosts->GetValue(p) == 0 && random() % 5 == 0)
+    {
+      ghosts->SetValue(p, random() % 2 ? vtkDataSetAttributes::HIDDENPOINT : 4);
+    }
+  }
+  ghosts->Modified();
+  g->Update();
+  const int extentInWhole[6] = { 0, 6, 0, 9, 0, 7 }; // the piece's points, same ids as the flags
+  double rangeG[2][2];
+  g->GetUsedRange(0, rangeG[0]);
+  g->GetUsedRange(1, rangeG[1]);
+  const BruteForce flaggedReference(whole, extentInWhole, n, rangeG, flaggedA, 3);
+  CheckAgainst(g, flaggedReference);
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    ETF_CHECK(rangeG[axis][0] == flaggedReference.Minimum[axis] && rangeG[axis][1] == flaggedReference.Maximum[axis]);
+  }
+  double total = 0.0, leftOut = 0.0;
+  for (double c : flaggedReference.Counts)
+  {
+    total += c;
+  }
+  for (vtkIdType p = 0; p < flaggedA->GetNumberOfPoints(); ++p)
+  {
+    leftOut += (ghosts->GetValue(p) & 3) ? 1.0 : 0.0;
+  }
+  ETF_CHECK(leftOut > 80.0 && total + leftOut == flaggedA->GetNumberOfPoints());
+  // GhostPointMask 0 ignores the flags: every point of the piece.
+  g->SetGhostPointMask(0);
+  g->Update();
+  vtkDataArray* all = g->GetOutput()->GetPointData()->GetScalars();
+  double binned = 0.0;
+  for (vtkIdType t = 0; all && t < all->GetNumberOfTuples(); ++t)
+  {
+    binned += all->GetComponent(t, 0);
+  }
+  ETF_CHECK(binned == flaggedA->GetNumberOfPoints());
+  ETF_CHECK(g->GetGhostPointMask() == 0);
+  g->SetGhostPointMask(1000);
+  ETF_CHECK(g->GetGhostPointMask() == 255);
+
+  // A piece that owns no point calls both hooks and gets the other piece's histogram.
+  vtkNew<RecordingHistogram> recorder;
+  recorder->SetInputData(pieceB);
+  recorder->SetOwnedExtent(const_cast<int*>(ownedB));
+  recorder->UseOwnedExtentOn();
+  recorder->SetNumberOfBins(n[0], n[1]);
+  recorder->Update();
+  vtkNew<AddingHistogram> emptyPiece;
+  emptyPiece->Other = recorder;
+  emptyPiece->SetInputData(pieceA);
+  emptyPiece->SetOwnedExtent(3, 2, 0, 9, 0, 7);
+  emptyPiece->UseOwnedExtentOn();
+  emptyPiece->SetNumberOfBins(n[0], n[1]);
+  emptyPiece->Update();
+  ETF_CHECK(emptyPiece->RangeCalls == 1 && emptyPiece->HistogramCalls == 1 && emptyPiece->LocalValid == 0);
+  ETF_CHECK(SameOutputs(emptyPiece, recorder));
+  // ... and so does an input with an empty extent and no arrays at all.
+  vtkNew<vtkImageData> nothing;
+  nothing->SetExtent(0, -1, 0, -1, 0, -1);
+  emptyPiece->SetInputData(nothing);
+  emptyPiece->UseOwnedExtentOff();
+  emptyPiece->Update();
+  ETF_CHECK(emptyPiece->RangeCalls == 2 && emptyPiece->HistogramCalls == 2 && SameOutputs(emptyPiece, recorder));
+
+  // Serial: an empty owned extent is the empty-extent error; one outside the input is an error.
+  vtkNew<vtkETFFeatureHistogram> serial;
+  serial->SetInputData(pieceA);
+  serial->SetOwnedExtent(3, 2, 0, 9, 0, 7);
+  serial->UseOwnedExtentOn();
+  ExpectError(serial, "empty extent");
+  serial->SetOwnedExtent(0, 7, 0, 9, 0, 7);
+  ExpectError(serial, "not inside the input extent");
+  serial->UseOwnedExtentOff();
+  vtkNew<vtkFloatArray> badGhosts;
+  badGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  badGhosts->SetNumberOfTuples(pieceA->GetNumberOfPoints());
+  badGhosts->Fill(0.0f);
+  auto badA = CopyExtent(whole, extentA);
+  badA->GetPointData()->AddArray(badGhosts);
+  serial->SetInputData(badA);
+  ExpectError(serial, "vtkGhostType");
+}
 } // namespace
 
 int TestETFFeatureHistogram(int, char*[])
@@ -384,6 +766,7 @@ int TestETFFeatureHistogram(int, char*[])
   TestOutOfMemory();
   TestUnbinnableRanges();
   TestReductionHooks();
+  TestPieces();
   return ETF_TEST_RESULT();
 }
 
