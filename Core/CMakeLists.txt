@@ -20,6 +20,7 @@ set(core_headers
   FeatureSpace.h
   GaussLegendre.h
   GaussianMixture.h
+  GradientMagnitudeField.h
   GreedyMixtureFitter.h
   OpacitySuggestion.h
   PerceptualColors.h

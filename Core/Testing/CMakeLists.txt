@@ -9,3 +9,7 @@ foreach (test_source IN LISTS core_tests)
   add_test(NAME Core.${test_name} COMMAND ${test_name})
   set_tests_properties(Core.${test_name} PROPERTIES LABELS "Core;core")
 endforeach ()
+# The one-pass histogram kernel is compiled as in the filter (Filters/Histogram/CMakeLists.txt).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(TestGradientMagnitudeField.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif ()

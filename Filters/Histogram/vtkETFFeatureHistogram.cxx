@@ -17,6 +17,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "FeatureHistogram.h"
+#include "GradientMagnitudeField.h"
 
 #include <algorithm>
 #include <cmath>
@@ -93,6 +94,46 @@ const char* ArrayName(vtkDataArray* array)
   return array->GetName() ? array->GetName() : "(unnamed)";
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+// The gradient magnitudes of the last execution (VALUE_GRADIENT_MAGNITUDE),
+// and what they were computed from: an execution whose key is the same
+// (only the bins or the ranges changed) bins them again without the gradient.
+struct vtkETFFeatureHistogram::FeatureCache
+{
+  struct Key
+  {
+    const void* Data = nullptr;
+    vtkMTimeType DataTime = 0;
+    int DataType = -1, Components = 0, Component = 0;
+    int GridDims[3] = { 0, 0, 0 };
+    double Spacing[3] = { 0.0, 0.0, 0.0 };
+    int OwnedBegin[3] = { 0, 0, 0 }, OwnedEnd[3] = { 0, 0, 0 };
+    const void* Flags = nullptr;
+    vtkMTimeType FlagsTime = 0;
+    int Mask = 0;
+
+    bool operator==(const Key& o) const
+    {
+      return this->Data == o.Data && this->DataTime == o.DataTime && this->DataType == o.DataType &&
+        this->Components == o.Components && this->Component == o.Component &&
+        std::equal(this->GridDims, this->GridDims + 3, o.GridDims) &&
+        std::equal(this->Spacing, this->Spacing + 3, o.Spacing) &&
+        std::equal(this->OwnedBegin, this->OwnedBegin + 3, o.OwnedBegin) &&
+        std::equal(this->OwnedEnd, this->OwnedEnd + 3, o.OwnedEnd) && this->Flags == o.Flags &&
+        this->FlagsTime == o.FlagsTime && this->Mask == o.Mask;
+    }
+  };
+  Key Computed;
+  bool Valid = false;
+  etf::GradientMagnitudeField Field;
+
+  void Release()
+  {
+    this->Valid = false;
+    this->Field = etf::GradientMagnitudeField();
+  }
+};
 
 //------------------------------------------------------------------------------
 // The steps of an execution; a nested struct, so it reaches the members.
@@ -184,6 +225,43 @@ struct vtkETFFeatureHistogram::Internals
       static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
   }
 
+  // VALUE_GRADIENT_MAGNITUDE: the gradient once (or reused from the cache)
+  // with the range, then the counts from the stored magnitudes.
+  template <typename T>
+  static bool RunValueGradient(
+    vtkETFFeatureHistogram* self, const etf::ValueGradientSource<T>& src, const FeatureCache::Key& key, Result& r)
+  {
+    const etf::SlabPartition slabs =
+      etf::MakeSlabPartition(src.Dims[2], static_cast<std::int64_t>(src.Dims[0]) * src.Dims[1]);
+    FeatureCache& cache = *self->Cache;
+    self->ReusedFeatures = self->KeepFeatures && cache.Valid && cache.Computed == key;
+    if (!self->ReusedFeatures)
+    {
+      cache.Valid = false;
+      etf::ComputeGradientMagnitudes(src, slabs, cache.Field, ParallelFor);
+      cache.Computed = key;
+      cache.Valid = true;
+    }
+    self->UpdateProgress(0.5);
+    etf::FeatureRange range = cache.Field.Range; // the hook may change its copy
+    const bool automatic = self->AutomaticRange[0] || self->AutomaticRange[1];
+    bool ok = LayOutAxes(self, range, automatic, r);
+    if (ok)
+    {
+      const std::size_t bins = static_cast<std::size_t>(r.Axes[0].Bins) * r.Axes[1].Bins;
+      const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
+      etf::ComputeFieldHistogram(src, cache.Field, slabs, r.Axes, tables, r.Table, ParallelFor,
+        [self](double done) { self->UpdateProgress(0.5 + 0.5 * done); });
+    }
+    if (!self->KeepFeatures)
+    {
+      cache.Release();
+    }
+    return ok &&
+      self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
+        static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+  }
+
   // The value array of VALUE_GRADIENT_MAGNITUDE, checked; nullptr after an error.
   static vtkDataArray* ValueArray(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector)
   {
@@ -230,12 +308,29 @@ struct vtkETFFeatureHistogram::Internals
     input->GetSpacing(spacing);
     const int nc = values->GetNumberOfComponents();
     const int c = self->FeatureSpace->GetArrayComponent(0);
+    FeatureCache::Key key;
+    key.Data = values->GetVoidPointer(0);
+    key.DataTime = values->GetMTime();
+    key.DataType = values->GetDataType();
+    key.Components = nc;
+    key.Component = c;
+    std::copy_n(dims, 3, key.GridDims);
+    std::copy_n(spacing, 3, key.Spacing);
+    std::copy_n(r.Owned.Begin, 3, key.OwnedBegin);
+    std::copy_n(r.Owned.End, 3, key.OwnedEnd);
+    if (r.Filter.Active())
+    {
+      vtkDataArray* ghosts = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+      key.Flags = r.Filter.Flags;
+      key.FlagsTime = ghosts ? ghosts->GetMTime() : 0;
+      key.Mask = r.Filter.Mask;
+    }
     switch (values->GetDataType())
     {
-      vtkTemplateMacro(return Run(self,
+      vtkTemplateMacro(return RunValueGradient(self,
         etf::ValueGradientSource<VTK_TT>(
           static_cast<const VTK_TT*>(values->GetVoidPointer(0)), nc, c, dims, spacing, r.Owned, r.Filter),
-        r));
+        key, r));
     }
     vtkErrorWithObjectMacro(self, "Unsupported value array type " << values->GetDataTypeAsString() << ".");
     return false;
@@ -404,6 +499,7 @@ struct vtkETFFeatureHistogram::Internals
 vtkETFFeatureHistogram::vtkETFFeatureHistogram()
   : FeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
   , UsedFeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
+  , Cache(new FeatureCache)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
@@ -531,6 +627,29 @@ void vtkETFFeatureHistogram::SetGhostPointMask(int mask)
   }
 }
 
+void vtkETFFeatureHistogram::SetKeepFeatures(bool keep)
+{
+  if (this->KeepFeatures != keep)
+  {
+    this->KeepFeatures = keep;
+    if (!keep)
+    {
+      this->Cache->Release();
+    }
+    this->Modified();
+  }
+}
+
+void vtkETFFeatureHistogram::ReleaseFeatures()
+{
+  this->Cache->Release();
+}
+
+vtkIdType vtkETFFeatureHistogram::GetKeptFeatureBytes()
+{
+  return static_cast<vtkIdType>(this->Cache->Field.Bytes());
+}
+
 vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
@@ -609,6 +728,7 @@ int vtkETFFeatureHistogram::RequestData(
   image->Initialize();
   samples->Initialize();
   this->NumberOfSkippedVoxels = this->NumberOfOutOfRangeVoxels = this->NumberOfNonEmptyBins = 0;
+  this->ReusedFeatures = false;
   if (!input)
   {
     vtkErrorMacro("No input image.");
@@ -692,6 +812,9 @@ void vtkETFFeatureHistogram::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OwnedExtent: " << this->OwnedExtent[0] << " " << this->OwnedExtent[1] << " " << this->OwnedExtent[2]
      << " " << this->OwnedExtent[3] << " " << this->OwnedExtent[4] << " " << this->OwnedExtent[5] << "\n";
   os << indent << "GhostPointMask: " << this->GhostPointMask << "\n";
+  os << indent << "KeepFeatures: " << (this->KeepFeatures ? "On" : "Off") << " (" << this->Cache->Field.Bytes()
+     << " bytes kept)\n";
+  os << indent << "ReusedFeatures: " << (this->ReusedFeatures ? "yes" : "no") << "\n";
   os << indent << "BinWidths: " << this->BinWidths[0] << " " << this->BinWidths[1] << "\n";
   os << indent << "NumberOfSkippedVoxels: " << this->NumberOfSkippedVoxels << "\n";
   os << indent << "NumberOfOutOfRangeVoxels: " << this->NumberOfOutOfRangeVoxels << "\n";

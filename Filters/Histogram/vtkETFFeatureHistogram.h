@@ -174,6 +174,24 @@ public:
   /** The vtkGhostType bits that leave a point out. */
   vtkGetMacro(GhostPointMask, int);
 
+  /**
+   * VALUE_GRADIENT_MAGNITUDE computes the gradient magnitude once per binned
+   * point (8 bytes a point) and bins the stored values. On (initially), they
+   * are kept after the execution, and an execution on the same input (same
+   * value array and MTime, spacing, component, owned extent and ghost flags;
+   * only the bins or the ranges changed) bins them again without computing
+   * the gradient. Off: released after each execution.
+   */
+  void SetKeepFeatures(bool keep);
+  /** Whether the gradient magnitudes are kept between executions. */
+  vtkGetMacro(KeepFeatures, bool);
+  /** Free the kept gradient magnitudes now (the next execution recomputes them). */
+  void ReleaseFeatures();
+  /** Bytes of gradient magnitudes kept (0 when none). */
+  vtkIdType GetKeptFeatureBytes();
+  /** Whether the last execution binned kept gradient magnitudes instead of computing them. */
+  vtkGetMacro(ReusedFeatures, bool);
+
   /** The weighted samples of port 1. */
   vtkTable* GetSamplesOutput();
 
@@ -219,6 +237,8 @@ protected:
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   bool UseOwnedExtent = false;
   int GhostPointMask = 3; // vtkDataSetAttributes::DUPLICATEPOINT | HIDDENPOINT
+  bool KeepFeatures = true;
+  bool ReusedFeatures = false;
   vtkSmartPointer<vtkETFFeatureSpace> FeatureSpace;
   vtkSmartPointer<vtkETFFeatureSpace> UsedFeatureSpace;
 
@@ -227,6 +247,8 @@ private:
   void operator=(const vtkETFFeatureHistogram&) = delete;
 
   struct Internals;
+  struct FeatureCache;
+  std::unique_ptr<FeatureCache> Cache;
 };
 
 #endif

@@ -20,7 +20,12 @@
 //   and the counts (other bits are not), and a ghost layer marked so gives the
 //   same histogram bit for bit as the owned extent; a piece that owns no point
 //   still calls both hooks and gets the other pieces' histogram; an owned
-//   extent outside the input and a vtkGhostType of the wrong type are errors.
+//   extent outside the input and a vtkGhostType of the wrong type are errors;
+// - the kept gradient magnitudes (issue 9): a re-execution with other bins or
+//   ranges reuses them and gives the outputs of a fresh filter bit for bit;
+//   an edited array (Modified), a new spacing, another component or owned
+//   extent recompute them (and match a fresh filter); KeepFeatures off and
+//   ReleaseFeatures free them.
 #include "vtkETFFeatureHistogram.h"
 
 #include "vtkDataArray.h"
@@ -757,6 +762,75 @@ void TestPieces()
   serial->SetInputData(badA);
   ExpectError(serial, "vtkGhostType");
 }
+//------------------------------------------------------------------------------
+void TestKeptFeatures()
+{
+  const int d[3] = { 21, 17, 13 };
+  const double h[3] = { 1.0, 1.0, 0.5 };
+  auto image = MakeVolume(d, h, "v");
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  std::mt19937 random(23);
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    values->SetComponent(p, 0, p % d[0] < 5 ? 0.0 : static_cast<double>(random() % 200));
+  }
+  vtkNew<vtkETFFeatureHistogram> kept;
+  kept->SetInputData(image);
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && kept->GetKeepFeatures());
+  ETF_CHECK(kept->GetKeptFeatureBytes() == 8 * image->GetNumberOfPoints());
+  // A fresh filter with kept's settings: the reference for every step.
+  auto matchesFresh = [&](const char* what) {
+    vtkNew<vtkETFFeatureHistogram> fresh;
+    fresh->SetInputData(image);
+    fresh->SetNumberOfBins(kept->GetNumberOfBins());
+    fresh->SetOwnedExtent(kept->GetOwnedExtent());
+    fresh->SetUseOwnedExtent(kept->GetUseOwnedExtent());
+    for (int a = 0; a < 2; ++a)
+    {
+      if (!kept->GetAutomaticRange(a))
+      {
+        fresh->SetRange(a, kept->GetRange(a)[0], kept->GetRange(a)[1]);
+      }
+    }
+    fresh->Update();
+    const bool same = SameOutputs(kept, fresh) && fresh->GetNumberOfNonEmptyBins() > 0;
+    std::cout << what << ": reused " << kept->GetReusedFeatures() << ", same as a fresh filter " << same << "\n";
+    return same;
+  };
+  kept->SetNumberOfBins(50, 40);
+  kept->Update();
+  ETF_CHECK(kept->GetReusedFeatures() && matchesFresh("new bins"));
+  kept->SetRange(1, 0.0, 30.0);
+  kept->Update();
+  ETF_CHECK(kept->GetReusedFeatures() && matchesFresh("user range"));
+  ETF_CHECK(kept->GetNumberOfOutOfRangeVoxels() > 0);
+  values->SetComponent(100, 0, 1000.0);
+  values->Modified();
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && matchesFresh("edited values"));
+  image->SetSpacing(1.0, 2.0, 0.5);
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && matchesFresh("new spacing"));
+  kept->SetOwnedExtent(2, 18, 0, 16, 1, 11);
+  kept->UseOwnedExtentOn();
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && matchesFresh("owned extent"));
+  kept->Update(); // nothing changed: not executed, still the last result
+  kept->SetNumberOfBins(64, 64);
+  kept->Update();
+  ETF_CHECK(kept->GetReusedFeatures() && matchesFresh("owned extent, new bins"));
+  kept->ReleaseFeatures();
+  ETF_CHECK(kept->GetKeptFeatureBytes() == 0);
+  kept->SetNumberOfBins(32, 32);
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && matchesFresh("after ReleaseFeatures"));
+  kept->SetKeepFeatures(false);
+  ETF_CHECK(kept->GetKeptFeatureBytes() == 0);
+  kept->SetNumberOfBins(33, 33);
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures() && kept->GetKeptFeatureBytes() == 0 && matchesFresh("KeepFeatures off"));
+}
 } // namespace
 
 int TestETFFeatureHistogram(int, char*[])
@@ -767,6 +841,7 @@ int TestETFFeatureHistogram(int, char*[])
   TestUnbinnableRanges();
   TestReductionHooks();
   TestPieces();
+  TestKeptFeatures();
   return ETF_TEST_RESULT();
 }
 
