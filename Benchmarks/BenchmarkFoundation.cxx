@@ -2,12 +2,16 @@
 //  (a) the (value, gradient magnitude) histogram (vtkETFFeatureHistogram)
 //      against VTK's stock pipeline for the same bins (vtkImageCast to float ->
 //      vtkImageGradientMagnitude -> vtkImageAppendComponents ->
-//      vtkImageAccumulate, range from the gradient's scalar range), median of 5;
+//      vtkImageAccumulate, range from the gradient's scalar range): cold,
+//      warm and re-bin on the Engine, the tooth and two float volumes, the
+//      stages and the machine's bandwidth (HistogramBenchmark.cxx, which
+//      writes histogram.csv and histogram_stages.csv); --histogram-only stops
+//      after it;
 //  (b) greedy EM on the histogram: one-round FitGreedyMixture with Fixed
 //      k = 3..6 and multi-round insertion 3 -> 4 -> 5 -> 6, next to the paper's
 //      Table 1 (2007 Core 2 Duo);
 //  (c) the voxels' features and the fitted mixtures, for benchmark_sklearn.py.
-// Usage: BenchmarkFoundation <Data dir> <output dir>
+// Usage: BenchmarkFoundation <Data dir> <output dir> [--histogram-only] [--rounds N]
 // Writes <out>/foundation.csv, <out>/engine_features.npy (float32, N x 2, all
 // voxels), <out>/engine_histogram.csv and <out>/engine_mixtures.csv.
 #include "vtkETFFeatureHistogram.h"
@@ -29,8 +33,10 @@
 #include "FeatureSpace.h"
 #include "GaussianMixture.h"
 #include "GreedyMixtureFitter.h"
+#include "HistogramBenchmark.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdint>
 #include <ctime>
@@ -50,23 +56,6 @@ double Milliseconds(const std::function<void()>& work)
   const auto start = std::chrono::steady_clock::now();
   work();
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Median wall time of several runs; cpuMs gets the median process CPU time
-// (all threads), which the other jobs sharing this machine disturb less.
-double MedianOf(int runs, const std::function<void()>& work, double& cpuMs)
-{
-  std::vector<double> times, cpu;
-  for (int r = 0; r < runs; ++r)
-  {
-    const std::clock_t c0 = std::clock();
-    times.push_back(Milliseconds(work));
-    cpu.push_back(1000.0 * (std::clock() - c0) / CLOCKS_PER_SEC);
-  }
-  std::sort(times.begin(), times.end());
-  std::sort(cpu.begin(), cpu.end());
-  cpuMs = cpu[cpu.size() / 2];
-  return times[times.size() / 2];
 }
 
 struct Row
@@ -130,13 +119,26 @@ int main(int argc, char* argv[])
 {
   if (argc < 3)
   {
-    std::cerr << "Usage: " << argv[0] << " <Data dir> <output dir>\n";
+    std::cerr << "Usage: " << argv[0] << " <Data dir> <output dir> [--histogram-only] [--rounds N]\n";
     return 1;
   }
   const std::string dataDir = argv[1];
   const std::string outDir = argv[2];
   const int bins = 256;
-  const int runs = 5;
+  bool histogramOnly = false;
+  int rounds = 7;
+  for (int a = 3; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    if (arg == "--histogram-only")
+    {
+      histogramOnly = true;
+    }
+    else if (arg == "--rounds" && a + 1 < argc)
+    {
+      rounds = std::max(1, std::atoi(argv[++a]));
+    }
+  }
 
   vtkNew<vtkNrrdReader> reader;
   reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
@@ -151,39 +153,17 @@ int main(int argc, char* argv[])
             << vtkSMPTools::GetBackend() << ", " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads\n";
 
   // (a) Histogram: ours (vtkETFFeatureHistogram, what vtkGMMHistogramFilter
-  // runs before the fit) vs the stock pipeline.
+  // runs before the fit) vs the stock pipeline, cold / warm / re-bin, with
+  // the stage breakdown and the bandwidth (HistogramBenchmark.cxx).
+  const std::vector<HistogramBenchmarkRow> histogramRows = RunHistogramBenchmark(dataDir, outDir, rounds);
+  if (histogramOnly)
+  {
+    return histogramRows.empty() ? 1 : 0;
+  }
   vtkNew<vtkETFFeatureHistogram> filter;
   filter->SetInputData(engine);
   filter->SetNumberOfBins(bins, bins);
-  double oursCpu = 0.0, stockCpu = 0.0;
-  const double ours = MedianOf(
-    runs,
-    [&] {
-      filter->Modified();
-      filter->Update();
-    },
-    oursCpu);
-
-  // The same with the range given (no range pass), to split the cost.
-  vtkNew<vtkETFFeatureHistogram> ranged;
-  ranged->SetInputData(engine);
-  ranged->SetNumberOfBins(bins, bins);
-  {
-    double r[2];
-    filter->GetUsedRange(0, r);
-    ranged->SetRange(0, r[0], r[1]);
-    filter->GetUsedRange(1, r);
-    ranged->SetRange(1, r[0], r[1]);
-  }
-  double rangedCpu = 0.0;
-  const double rangedWall = MedianOf(
-    runs,
-    [&] {
-      ranged->Modified();
-      ranged->Update();
-    },
-    rangedCpu);
-
+  filter->Update();
   vtkNew<vtkImageCast> cast;
   cast->SetInputData(engine);
   cast->SetOutputScalarTypeToFloat();
@@ -196,8 +176,7 @@ int main(int argc, char* argv[])
   append->AddInputConnection(gradient->GetOutputPort());
   vtkNew<vtkImageAccumulate> accumulate;
   accumulate->SetInputConnection(append->GetOutputPort());
-  const double stock = MedianOf(runs, [&] {
-    cast->Modified();
+  {
     append->Update();
     double r0[2], r1[2];
     cast->GetOutput()->GetScalarRange(r0);
@@ -206,7 +185,7 @@ int main(int argc, char* argv[])
     accumulate->SetComponentOrigin(r0[0], r1[0], 0.0);
     accumulate->SetComponentSpacing((r0[1] - r0[0]) / bins, (r1[1] - r1[0]) / bins, 1.0);
     accumulate->Update();
-  }, stockCpu);
+  }
 
   // Same histogram? (vtkImageAccumulate drops x == max, which we keep in the last bin.)
   vtkDataArray* a = filter->GetOutput()->GetPointData()->GetScalars();
@@ -241,10 +220,15 @@ int main(int argc, char* argv[])
   const double paperOne[4] = { 413, 795, 1301, 2289 };
   const double paperMulti[4] = { 413, 262, 273, 293 };
   std::vector<Row> rows;
-  rows.push_back({ "histogram 256x256, wall (median of 5)", ours, stock, "stock VTK pipeline" });
-  rows.push_back({ "histogram 256x256, CPU all threads", oursCpu, stockCpu, "stock VTK pipeline" });
-  rows.push_back({ "histogram, range given, wall", rangedWall, stock, "stock VTK pipeline" });
-  rows.push_back({ "histogram, range given, CPU", rangedCpu, stockCpu, "stock VTK pipeline" });
+  for (const HistogramBenchmarkRow& h : histogramRows)
+  {
+    if (h.Volume.rfind("engine (", 0) == 0)
+    {
+      rows.push_back({ "histogram 256x256 " + h.Mode + ", wall", h.OursWall, h.StockWall, "stock VTK pipeline" });
+      rows.push_back({ "histogram 256x256 " + h.Mode + ", CPU", h.OursCpu, h.StockCpu, "stock VTK pipeline" });
+      rows.push_back({ "histogram KeepFeatures " + h.Mode + ", wall", h.KeptWall, h.StockWall, "stock VTK pipeline" });
+    }
+  }
 
   std::ofstream mixtures(outDir + "/engine_mixtures.csv");
   mixtures << "mode,k,component,weight,mean0,mean1,cov00,cov01,cov11,time_ms,bin_mean_loglik\n";

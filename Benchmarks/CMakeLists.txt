@@ -2,7 +2,11 @@
 
 # Histogram and greedy EM timings on the Engine (see BenchmarkFoundation.cxx);
 # benchmark_sklearn.py compares the fitted mixtures with scikit-learn.
-add_executable(BenchmarkFoundation BenchmarkFoundation.cxx)
+add_executable(BenchmarkFoundation BenchmarkFoundation.cxx HistogramBenchmark.cxx HistogramBenchmark.h)
+# The same options as the filter for the kernel it times (Filters/Histogram/CMakeLists.txt).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(HistogramBenchmark.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif ()
 target_link_libraries(BenchmarkFoundation PRIVATE
   vtketf::ETFFiltersHistogram vtketf::ETFFiltersMixture vtketf::Core
   VTK::IOImage VTK::ImagingGeneral VTK::ImagingMath VTK::ImagingStatistics VTK::ImagingCore)

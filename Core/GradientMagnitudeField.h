@@ -36,9 +36,15 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <memory>
+#include <new>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 // The two row loops that carry the arithmetic are compiled twice on x86-64
 // Linux with GCC, for AVX2 and for the baseline, and the loader picks one
@@ -59,13 +65,53 @@ namespace etf
 /// The magnitude stored for a point the PointFilter leaves out.
 constexpr double LeftOutMagnitude = -1.0;
 
+/// Storage for many doubles that are written once, uninitialised. On Linux
+/// large blocks are aligned to 2 MiB and marked for transparent huge pages:
+/// the first touch of a fresh 67 MB field (the Engine) is then about 32 page
+/// faults instead of 16384, which on the shared virtual machine this was
+/// measured on cost more than computing the gradient.
+struct FieldStorage
+{
+  struct Free
+  {
+    void operator()(double* p) const { std::free(p); }
+  };
+  using Pointer = std::unique_ptr<double[], Free>;
+
+  /// May throw std::bad_alloc.
+  static Pointer Allocate(std::size_t count)
+  {
+    const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+    void* p = nullptr;
+#if defined(__linux__)
+    constexpr std::size_t hugePage = std::size_t(2) << 20;
+    if (bytes >= hugePage)
+    {
+      const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+      if (posix_memalign(&p, hugePage, rounded) != 0)
+      {
+        throw std::bad_alloc();
+      }
+      madvise(p, rounded, MADV_HUGEPAGE); // a hint: fine if refused
+      return Pointer(static_cast<double*>(p));
+    }
+#endif
+    p = std::malloc(bytes);
+    if (!p)
+    {
+      throw std::bad_alloc();
+    }
+    return Pointer(static_cast<double*>(p));
+  }
+};
+
 /// The gradient magnitudes of a box of points (a piece's owned points), in
 /// scan order, and the range of the valid ones.
 struct GradientMagnitudeField
 {
   int Dims[3] = { 0, 0, 0 };
   FeatureRange Range;
-  std::unique_ptr<double[]> Magnitudes; // uninitialised: written by ComputeGradientMagnitudes
+  FieldStorage::Pointer Magnitudes; // uninitialised: written by ComputeGradientMagnitudes
   std::size_t Capacity = 0;
 
   std::size_t Size() const { return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2]; }
@@ -82,7 +128,7 @@ struct GradientMagnitudeField
     {
       this->Magnitudes.reset(); // free before allocating the larger one
       this->Capacity = 0;
-      this->Magnitudes.reset(new double[this->Size()]);
+      this->Magnitudes = FieldStorage::Allocate(this->Size());
       this->Capacity = this->Size();
     }
   }
@@ -124,7 +170,7 @@ ETF_VECTOR_CLONES void InteriorGradientMagnitudes(const T* row, std::int64_t sx,
 
 /// Row (j, k) of the source's owned box: the magnitudes into out[0 ..
 /// Dims[0]), the range of the row's valid points into range.
-template <typename T>
+template <typename T, bool WithRange = true>
 ETF_FORCE_INLINE void GradientMagnitudeRow(const ValueGradientSource<T>& s, int j, int k, double* out, FeatureRange& range)
 {
   const int gj = s.Owned.Begin[1] + j, gk = s.Owned.Begin[2] + k;
@@ -167,6 +213,10 @@ ETF_FORCE_INLINE void GradientMagnitudeRow(const ValueGradientSource<T>& s, int 
     {
       out[i] = (flag[i] & s.Filter.Mask) ? LeftOutMagnitude : out[i];
     }
+  }
+  if (!WithRange)
+  {
+    return;
   }
   // The range of the valid points (g >= 0 is false for NaN and the left-out).
   const T* values = row + i0 * sx;
@@ -222,6 +272,34 @@ FeatureRange ComputeGradientMagnitudes(
   return range;
 }
 
+/// Step 1 without keeping the magnitudes: the range only, each row's
+/// magnitudes computed into a buffer of one row (nothing large allocated;
+/// the binning computes them again). Same range as ComputeGradientMagnitudes.
+template <typename T, typename ParallelFor>
+FeatureRange ComputeGradientMagnitudeRange(const ValueGradientSource<T>& src, const SlabPartition& slabs, ParallelFor&& parallelFor)
+{
+  std::vector<FeatureRange> ranges(slabs.Slabs);
+  parallelFor(0, slabs.Slabs, [&](int first, int last) {
+    std::vector<double> row(static_cast<std::size_t>(std::max(src.Dims[0], 1)));
+    for (int s = first; s < last; ++s)
+    {
+      for (int k = slabs.Begin(s); k < slabs.End(s); ++k)
+      {
+        for (int j = 0; j < src.Dims[1]; ++j)
+        {
+          GradientMagnitudeRow(src, j, k, row.data(), ranges[s]);
+        }
+      }
+    }
+  });
+  FeatureRange range;
+  for (const FeatureRange& r : ranges)
+  {
+    range.Merge(r);
+  }
+  return range;
+}
+
 /// Codes of FieldRowCodes besides bins (>= 0).
 constexpr int OutOfRangeCode = -1, SkippedCode = -2, LeftOutCode = -3;
 
@@ -256,8 +334,8 @@ ETF_VECTOR_CLONES void FieldRowCodes(const T* values, std::int64_t stride, const
 /// of consecutive points with one code added up in registers and into the
 /// table when the code changes. Left-out points neither join nor end a run.
 template <typename T>
-ETF_FORCE_INLINE void AccumulateFieldHistogram(const ValueGradientSource<T>& src, const GradientMagnitudeField& field,
-  int kBegin, int kEnd, const HistogramAxis axes[2], HistogramTable& table, std::vector<int>& codes)
+ETF_FORCE_INLINE void AccumulateFieldHistogram(const ValueGradientSource<T>& src, const GradientMagnitudeField* field,
+  int kBegin, int kEnd, const HistogramAxis axes[2], HistogramTable& table, std::vector<int>& codes, std::vector<double>& row)
 {
   std::int64_t* counts = table.Counts.data();
   double* sums = table.Sums.data();
@@ -287,12 +365,18 @@ ETF_FORCE_INLINE void AccumulateFieldHistogram(const ValueGradientSource<T>& src
     }
   };
   codes.resize(static_cast<std::size_t>(nx));
+  row.resize(field ? 0 : static_cast<std::size_t>(nx));
   int* code = codes.data();
   for (int k = kBegin; k < kEnd; ++k)
   {
     for (int j = 0; j < src.Dims[1]; ++j)
     {
-      const double* g = field.Row(j, k);
+      const double* g = field ? field->Row(j, k) : row.data();
+      if (!field)
+      {
+        FeatureRange unused;
+        GradientMagnitudeRow<T, false>(src, j, k, row.data(), unused);
+      }
       const T* values = src.Base + src.Strides[1] * (src.Owned.Begin[1] + j) + src.Strides[2] * (src.Owned.Begin[2] + k) +
         sx * src.Owned.Begin[0];
       FieldRowCodes(values, sx, g, nx, axes[0], axes[1], code);
@@ -323,10 +407,12 @@ ETF_FORCE_INLINE void AccumulateFieldHistogram(const ValueGradientSource<T>& src
   table.OutOfRange += outOfRange;
 }
 
-/// Step 2: the counts of field (computed from src), in slab groups of
-/// `tables` as ComputeHistogram (FeatureHistogram.h), added in slab order.
+/// Step 2: the counts of (value, magnitude) of src, the magnitudes read from
+/// field (computed from src by ComputeGradientMagnitudes) or, when field is
+/// null, computed again row by row; the same result either way. In slab
+/// groups of `tables` as ComputeHistogram (FeatureHistogram.h), added in slab order.
 template <typename T, typename ParallelFor, typename Progress>
-void ComputeFieldHistogram(const ValueGradientSource<T>& src, const GradientMagnitudeField& field,
+void ComputeFieldHistogram(const ValueGradientSource<T>& src, const GradientMagnitudeField* field,
   const SlabPartition& slabs, const HistogramAxis axes[2], int tables, HistogramTable& result, ParallelFor&& parallelFor,
   Progress&& progress)
 {
@@ -348,10 +434,11 @@ void ComputeFieldHistogram(const ValueGradientSource<T>& src, const GradientMagn
   {
     const int last = std::min(slabs.Slabs, first + group);
     parallelFor(first, last, [&](int s0, int s1) {
-      std::vector<int> codes; // one row's codes
+      std::vector<int> codes;  // one row's codes
+      std::vector<double> row; // one row's magnitudes, without a field
       for (int s = s0; s < s1; ++s)
       {
-        AccumulateFieldHistogram(src, field, slabs.Begin(s), slabs.End(s), axes, slots[s - first], codes);
+        AccumulateFieldHistogram(src, field, slabs.Begin(s), slabs.End(s), axes, slots[s - first], codes, row);
       }
     });
     for (int s = first; s < last; ++s)

@@ -4,11 +4,12 @@
 //   grid bit for bit (a box of owned points, contiguous and strided values,
 //   uint8 and float with NaN and inf), NaN where a read is not finite, -1
 //   where the point filter leaves the point out; the range is the two-pass
-//   kernel's range exactly;
+//   kernel's range exactly, with or without keeping the magnitudes;
 // - the counts, skipped and out-of-range counts equal the two-pass kernel's
 //   exactly, and the sums agree to rounding (they are grouped by runs);
 // - the result is the same bit for bit for 1 to 32 slab tables, in order,
-//   reversed and on one std::thread per slab;
+//   reversed and on one std::thread per slab, and when the magnitudes are
+//   computed again row by row instead of read from the field;
 // - the field's storage is reused when it is large enough.
 #include "GradientMagnitudeField.h"
 
@@ -124,6 +125,14 @@ void CheckCase(const Case<T>& c, const char* what)
     ETF_CHECK(range.Minimum[a] == reference.Minimum[a] && range.Maximum[a] == reference.Maximum[a]);
   }
 
+  // The range without keeping the magnitudes: the same.
+  const etf::FeatureRange rowRange = etf::ComputeGradientMagnitudeRange(src, slabs, Reversed);
+  ETF_CHECK(rowRange.Valid == range.Valid && rowRange.Skipped == range.Skipped);
+  for (int a = 0; a < 2; ++a)
+  {
+    ETF_CHECK(rowRange.Minimum[a] == range.Minimum[a] && rowRange.Maximum[a] == range.Maximum[a]);
+  }
+
   // Counts: a range narrower than the data, so that some points are out of range.
   etf::HistogramAxis axes[2];
   const double lo0 = range.Minimum[0], hi0 = range.Maximum[0];
@@ -132,7 +141,7 @@ void CheckCase(const Case<T>& c, const char* what)
   ETF_CHECK(etf::MakeHistogramAxis(range.Minimum[1], 0.8 * hi1, 17, axes[1]) == etf::HistogramProblem::None);
   etf::HistogramTable twoPass, onePass;
   etf::ComputeHistogram(src, slabs, axes, 2, twoPass, InOrder, [](double) {});
-  etf::ComputeFieldHistogram(src, field, slabs, axes, 1, onePass, InOrder, [](double) {});
+  etf::ComputeFieldHistogram(src, &field, slabs, axes, 1, onePass, InOrder, [](double) {});
   ETF_CHECK(onePass.Counts == twoPass.Counts && onePass.Skipped == twoPass.Skipped &&
     onePass.OutOfRange == twoPass.OutOfRange && onePass.OutOfRange > 0);
   std::size_t far = 0;
@@ -148,9 +157,14 @@ void CheckCase(const Case<T>& c, const char* what)
     for (auto parallelFor : { InOrder, Reversed, Threaded })
     {
       etf::HistogramTable t;
-      etf::ComputeFieldHistogram(src, field, slabs, axes, tables, t, parallelFor, [](double) {});
+      etf::ComputeFieldHistogram(src, &field, slabs, axes, tables, t, parallelFor, [](double) {});
       ETF_CHECK(t.Counts == onePass.Counts && t.Skipped == onePass.Skipped && t.OutOfRange == onePass.OutOfRange);
       ETF_CHECK(std::memcmp(t.Sums.data(), onePass.Sums.data(), sizeof(double) * t.Sums.size()) == 0);
+      // Without a field (magnitudes computed again row by row): the same bits.
+      etf::HistogramTable rows;
+      etf::ComputeFieldHistogram(src, nullptr, slabs, axes, tables, rows, parallelFor, [](double) {});
+      ETF_CHECK(rows.Counts == onePass.Counts && rows.Skipped == onePass.Skipped && rows.OutOfRange == onePass.OutOfRange);
+      ETF_CHECK(std::memcmp(rows.Sums.data(), onePass.Sums.data(), sizeof(double) * rows.Sums.size()) == 0);
     }
   }
 }

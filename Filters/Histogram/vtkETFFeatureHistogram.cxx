@@ -225,8 +225,11 @@ struct vtkETFFeatureHistogram::Internals
       static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
   }
 
-  // VALUE_GRADIENT_MAGNITUDE: the gradient once (or reused from the cache)
-  // with the range, then the counts from the stored magnitudes.
+  // VALUE_GRADIENT_MAGNITUDE. KeepFeatures on: the gradient once into the
+  // kept field (or the field reused), with the range; the counts from it.
+  // Off: the range with the gradient row by row (skipped when both ranges
+  // are given), the counts with the gradient again row by row: nothing large
+  // is allocated. Both give the same bits.
   template <typename T>
   static bool RunValueGradient(
     vtkETFFeatureHistogram* self, const etf::ValueGradientSource<T>& src, const FeatureCache::Key& key, Result& r)
@@ -234,32 +237,39 @@ struct vtkETFFeatureHistogram::Internals
     const etf::SlabPartition slabs =
       etf::MakeSlabPartition(src.Dims[2], static_cast<std::int64_t>(src.Dims[0]) * src.Dims[1]);
     FeatureCache& cache = *self->Cache;
-    self->ReusedFeatures = self->KeepFeatures && cache.Valid && cache.Computed == key;
-    if (!self->ReusedFeatures)
-    {
-      cache.Valid = false;
-      etf::ComputeGradientMagnitudes(src, slabs, cache.Field, ParallelFor);
-      cache.Computed = key;
-      cache.Valid = true;
-    }
-    self->UpdateProgress(0.5);
-    etf::FeatureRange range = cache.Field.Range; // the hook may change its copy
     const bool automatic = self->AutomaticRange[0] || self->AutomaticRange[1];
-    bool ok = LayOutAxes(self, range, automatic, r);
-    if (ok)
+    etf::FeatureRange range;
+    if (self->KeepFeatures)
     {
-      const std::size_t bins = static_cast<std::size_t>(r.Axes[0].Bins) * r.Axes[1].Bins;
-      const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
-      etf::ComputeFieldHistogram(src, cache.Field, slabs, r.Axes, tables, r.Table, ParallelFor,
-        [self](double done) { self->UpdateProgress(0.5 + 0.5 * done); });
+      self->ReusedFeatures = cache.Valid && cache.Computed == key;
+      if (!self->ReusedFeatures)
+      {
+        cache.Valid = false;
+        etf::ComputeGradientMagnitudes(src, slabs, cache.Field, ParallelFor);
+        cache.Computed = key;
+        cache.Valid = true;
+      }
+      range = cache.Field.Range; // the hook may change its copy
     }
-    if (!self->KeepFeatures)
+    else
     {
       cache.Release();
+      if (automatic)
+      {
+        range = etf::ComputeGradientMagnitudeRange(src, slabs, ParallelFor);
+      }
     }
-    return ok &&
-      self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
-        static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+    self->UpdateProgress(0.4);
+    if (!LayOutAxes(self, range, automatic, r))
+    {
+      return false;
+    }
+    const std::size_t bins = static_cast<std::size_t>(r.Axes[0].Bins) * r.Axes[1].Bins;
+    const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
+    etf::ComputeFieldHistogram(src, self->KeepFeatures ? &cache.Field : nullptr, slabs, r.Axes, tables, r.Table,
+      ParallelFor, [self](double done) { self->UpdateProgress(0.4 + 0.6 * done); });
+    return self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
+      static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
   }
 
   // The value array of VALUE_GRADIENT_MAGNITUDE, checked; nullptr after an error.

@@ -175,12 +175,16 @@ public:
   vtkGetMacro(GhostPointMask, int);
 
   /**
-   * VALUE_GRADIENT_MAGNITUDE computes the gradient magnitude once per binned
-   * point (8 bytes a point) and bins the stored values. On (initially), they
-   * are kept after the execution, and an execution on the same input (same
-   * value array and MTime, spacing, component, owned extent and ghost flags;
-   * only the bins or the ranges changed) bins them again without computing
-   * the gradient. Off: released after each execution.
+   * VALUE_GRADIENT_MAGNITUDE, KeepFeatures on: the gradient magnitude of each
+   * binned point is computed once, stored (8 bytes a point) and kept after
+   * the execution; an execution on the same input (same value array and
+   * MTime, spacing, component, owned extent and ghost flags; only the bins
+   * or the ranges changed) bins the stored values without computing the
+   * gradient, as a user re-binning does. Off (initially): nothing large is
+   * allocated; the gradient is computed row by row for the range and again
+   * for the counts (the first touch of fresh memory can cost more than the
+   * second gradient pass; see Documentation/feature-space.md). The outputs
+   * are the same bit for bit either way.
    */
   void SetKeepFeatures(bool keep);
   /** Whether the gradient magnitudes are kept between executions. */
@@ -237,7 +241,7 @@ protected:
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   bool UseOwnedExtent = false;
   int GhostPointMask = 3; // vtkDataSetAttributes::DUPLICATEPOINT | HIDDENPOINT
-  bool KeepFeatures = true;
+  bool KeepFeatures = false;
   bool ReusedFeatures = false;
   vtkSmartPointer<vtkETFFeatureSpace> FeatureSpace;
   vtkSmartPointer<vtkETFFeatureSpace> UsedFeatureSpace;

@@ -776,10 +776,15 @@ void TestKeptFeatures()
   }
   vtkNew<vtkETFFeatureHistogram> kept;
   kept->SetInputData(image);
+  ETF_CHECK(!kept->GetKeepFeatures()); // initially off
   kept->Update();
-  ETF_CHECK(!kept->GetReusedFeatures() && kept->GetKeepFeatures());
+  ETF_CHECK(!kept->GetReusedFeatures() && kept->GetKeptFeatureBytes() == 0);
+  kept->SetKeepFeatures(true);
+  kept->Update();
+  ETF_CHECK(!kept->GetReusedFeatures());
   ETF_CHECK(kept->GetKeptFeatureBytes() == 8 * image->GetNumberOfPoints());
   // A fresh filter with kept's settings: the reference for every step.
+  // (fresh keeps nothing: the outputs must not depend on KeepFeatures.)
   auto matchesFresh = [&](const char* what) {
     vtkNew<vtkETFFeatureHistogram> fresh;
     fresh->SetInputData(image);
