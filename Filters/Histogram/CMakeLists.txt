@@ -2,7 +2,8 @@ set(classes
   vtkETFFeatureHistogram)
 
 vtk_module_add_module(vtketf::ETFFiltersHistogram
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkETFFeatureHistogramSources.h)
 # The binning kernel is plain C++ in Core (FeatureHistogram.h).
 vtk_module_link(vtketf::ETFFiltersHistogram PRIVATE vtketf::Core)
 # The one-pass kernel's row loops (Core/GradientMagnitudeField.h) vectorise
