@@ -29,13 +29,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
   RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
-  jsoncpp)
+  jsoncpp
+  CommonTransforms RenderingContext2D)
 # What the modules themselves need (vtketf-config.cmake asks for these).
 set(vtketf_vtk_module_components ${vtketf_vtk_components})
 if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
   list(APPEND vtketf_vtk_components
     FiltersCore ImagingCore ImagingGeneral ImagingMath ImagingStatistics
-    IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering)
+    IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering
+    RenderingContextOpenGL2 ViewsContext2D ViewsCore)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtketf_vtk_components}
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
@@ -76,7 +78,8 @@ set(vtketf_module_dirs
   Filters/Histogram
   Filters/Mixture
   Rendering/Volume
-  Rendering/Reference)
+  Rendering/Reference
+  Interaction/Editor)
 if (VTKETF_BUILD_HEADLESS)
   list(APPEND vtketf_module_dirs Rendering/Headless)
 endif ()

@@ -1,0 +1,19 @@
+set(classes
+  vtkETFEditorTextOverlay
+  vtkETFHistogramEditorItem
+  vtkETFHistogramImageItem)
+
+# Plain C++ helpers (not wrapped, not installed): view mapping, ellipse
+# geometry and handle hit-testing.
+set(private_sources
+  vtkETFEditorGeometry.cxx
+  vtkETFEditorPainting.cxx)
+set(private_headers
+  vtkETFEditorGeometry.h
+  vtkETFEditorPainting.h)
+
+vtk_module_add_module(vtketf::ETFInteractionEditor
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(vtketf::ETFInteractionEditor PRIVATE vtketf::Core)

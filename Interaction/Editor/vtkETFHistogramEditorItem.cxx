@@ -1,0 +1,1132 @@
+#include "vtkETFHistogramEditorItem.h"
+
+#include "vtkETFEditorGeometry.h"
+#include "vtkETFEditorPainting.h"
+#include "vtkETFEditorTextOverlay.h"
+#include "vtkETFFeatureSpace.h"
+#include "vtkETFHistogramImageItem.h"
+#include "vtkETFJSONReader.h"
+#include "vtkETFJSONWriter.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkGMMHistogramFilter.h"
+
+#include "vtkBrush.h"
+#include "vtkCommand.h"
+#include "vtkContext2D.h"
+#include "vtkContextDevice2D.h"
+#include "vtkContextKeyEvent.h"
+#include "vtkContextMouseEvent.h"
+#include "vtkContextScene.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPen.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkTransform2D.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+using etf_editor::EllipseFrame;
+using etf_editor::Handle;
+using etf_editor::HandleKind;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double HandleTolerancePixels = 7.0;
+constexpr double OpacityStep = 1.25;
+
+enum class DragMode
+{
+  None,
+  Translate,
+  Scale,
+  Rotate,
+  Add,
+  Pan
+};
+
+// Angle of v in degrees, and a difference wrapped to (-180, 180].
+double AngleOf(const double v[2])
+{
+  return std::atan2(v[1], v[0]) * 180.0 / Pi;
+}
+double WrapDegrees(double a)
+{
+  while (a > 180.0)
+  {
+    a -= 360.0;
+  }
+  while (a <= -180.0)
+  {
+    a += 360.0;
+  }
+  return a;
+}
+
+const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
+  { 0.000, 0.627, 0.529 }, { 0.953, 0.608, 0.498 }, { 0.569, 0.820, 0.761 },
+  { 0.941, 0.894, 0.259 }, { 0.800, 0.475, 0.655 }, { 0.337, 0.706, 0.914 } };
+} // namespace
+
+struct vtkETFHistogramEditorItem::Internals
+{
+  vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> Set;
+  unsigned long SetObserver = 0;
+  vtkSmartPointer<vtkGMMHistogramFilter> Filter;
+  vtkNew<vtkETFHistogramImageItem> Image;
+  vtkNew<vtkETFEditorTextOverlay> Readout;
+  vtkNew<vtkETFEditorTextOverlay> Help;
+  vtkNew<vtkETFEditorTextOverlay> Hint;
+  etf_editor::ViewMapping View;
+  bool ViewInitialized = false;
+
+  // The drag in progress.
+  DragMode Mode = DragMode::None;
+  bool EditOpen = false;
+  double LastScene[2] = { 0.0, 0.0 };
+  double LastFeature[2] = { 0.0, 0.0 };
+  double PressFeature[2] = { 0.0, 0.0 };
+  EllipseFrame Start;          // the selected ETF at the press
+  Handle Grabbed;              // the handle being dragged
+  bool ScaleBoth = false;
+  double LastAngle = 0.0;      // rotation: mouse angle about the centre at the last event
+  double MouseScene[2] = { -1.0, -1.0 }; // last mouse position (for "a")
+
+  // Voxel fractions, recomputed when the set or the histogram changes.
+  std::vector<double> Fractions;
+  vtkMTimeType FractionsTime = 0;
+};
+
+vtkStandardNewMacro(vtkETFHistogramEditorItem);
+
+vtkETFHistogramEditorItem::vtkETFHistogramEditorItem()
+  : Impl(new Internals)
+{
+  this->Impl->Help->SetText(GetHelpText());
+  this->Impl->Help->SetAnchor(vtkETFEditorTextOverlay::CENTER);
+  this->Impl->Readout->SetAnchor(vtkETFEditorTextOverlay::TOP_RIGHT);
+  this->Impl->Readout->SetFontSize(12);
+  this->Impl->Hint->SetText("h: help");
+  this->Impl->Hint->SetFontSize(11);
+}
+
+vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
+{
+  this->SetTransferFunction(nullptr);
+  this->SetFileName(nullptr);
+}
+
+const char* vtkETFHistogramEditorItem::GetHelpText()
+{
+  return "Mouse\n"
+         "  drag inside an ellipse     translate\n"
+         "  drag a square handle       scale that axis (Shift: both)\n"
+         "  drag the yellow disc       rotate\n"
+         "  Shift + drag on empty      add an ETF (drag sets its size)\n"
+         "  middle / right drag        pan\n"
+         "  wheel                      zoom\n"
+         "  Ctrl or Shift + wheel      peak opacity\n"
+         "Keys (selected ETF)\n"
+         "  d  subdivide along major axis   Del / x  delete\n"
+         "  v  hide / show                  l  lock / unlock\n"
+         "  c  next palette colour          + / -  peak opacity\n"
+         "Keys (set)\n"
+         "  a  add at the cursor            C  automatic colours\n"
+         "  i  insert one by EM             g  refit unlocked\n"
+         "  Ctrl+Z  undo     Ctrl+Shift+Z / Ctrl+Y  redo\n"
+         "  Ctrl+S  save     Ctrl+O  load (FileName)\n"
+         "  Tab / n  next ETF   Esc  none   Home / 0  reset view\n"
+         "  t  readout on/off   h / ?  this help";
+}
+
+//------------------------------------------------------------------------------
+void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransferFunction* set)
+{
+  Internals& d = *this->Impl;
+  if (d.Set == set)
+  {
+    return;
+  }
+  if (d.Set)
+  {
+    d.Set->RemoveObserver(d.SetObserver);
+  }
+  d.Set = set;
+  if (set)
+  {
+    d.SetObserver =
+      set->AddObserver(vtkCommand::ModifiedEvent, this, &vtkETFHistogramEditorItem::SetModified);
+  }
+  this->SelectedFunction = -1;
+  if (!d.Image->GetHistogram())
+  {
+    d.ViewInitialized = false;
+  }
+  d.FractionsTime = 0;
+  this->Modified();
+  this->RequestRender();
+}
+
+vtkEllipsoidalGaussianTransferFunction* vtkETFHistogramEditorItem::GetTransferFunction()
+{
+  return this->Impl->Set;
+}
+
+void vtkETFHistogramEditorItem::SetHistogram(vtkImageData* histogram)
+{
+  if (this->Impl->Image->GetHistogram() == histogram)
+  {
+    return;
+  }
+  this->Impl->Image->SetHistogram(histogram);
+  this->Impl->ViewInitialized = false;
+  this->Impl->FractionsTime = 0;
+  this->Modified();
+  this->RequestRender();
+}
+
+vtkImageData* vtkETFHistogramEditorItem::GetHistogram()
+{
+  return this->Impl->Image->GetHistogram();
+}
+
+void vtkETFHistogramEditorItem::SetMixtureFilter(vtkGMMHistogramFilter* filter)
+{
+  if (this->Impl->Filter != filter)
+  {
+    this->Impl->Filter = filter;
+    this->Modified();
+  }
+}
+
+vtkGMMHistogramFilter* vtkETFHistogramEditorItem::GetMixtureFilter()
+{
+  return this->Impl->Filter;
+}
+
+void vtkETFHistogramEditorItem::SetModified(vtkObject*, unsigned long, void*)
+{
+  // The set changed (an edit, an undo, a load): keep the selection valid.
+  const int n = this->Impl->Set ? this->Impl->Set->GetNumberOfFunctions() : 0;
+  if (this->SelectedFunction >= n)
+  {
+    this->SetSelectedFunction(n > 0 ? n - 1 : -1);
+  }
+  this->RequestRender();
+}
+
+void vtkETFHistogramEditorItem::RequestRender()
+{
+  if (this->Scene)
+  {
+    this->Scene->SetDirty(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkETFHistogramEditorItem::SetSelectedFunction(int index)
+{
+  const int n = this->Impl->Set ? this->Impl->Set->GetNumberOfFunctions() : 0;
+  if (index < 0 || index >= n)
+  {
+    index = -1;
+  }
+  if (index != this->SelectedFunction)
+  {
+    this->SelectedFunction = index;
+    this->Modified();
+    this->InvokeEvent(vtkCommand::SelectionChangedEvent, &index);
+    this->RequestRender();
+  }
+}
+
+void vtkETFHistogramEditorItem::SelectNextFunction()
+{
+  const int n = this->Impl->Set ? this->Impl->Set->GetNumberOfFunctions() : 0;
+  if (n > 0)
+  {
+    this->SetSelectedFunction((this->SelectedFunction + 1) % n);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkETFHistogramEditorItem::UpdatePlotRectangle()
+{
+  double width = 640.0, height = 480.0;
+  if (this->Scene && this->Scene->GetSceneWidth() > 0 && this->Scene->GetSceneHeight() > 0)
+  {
+    width = this->Scene->GetSceneWidth();
+    height = this->Scene->GetSceneHeight();
+  }
+  double* plot = this->Impl->View.Plot;
+  plot[0] = this->Margins[0];
+  plot[1] = this->Margins[1];
+  plot[2] = std::max(10.0, width - this->Margins[0] - this->Margins[2]);
+  plot[3] = std::max(10.0, height - this->Margins[1] - this->Margins[3]);
+  if (!this->Impl->ViewInitialized)
+  {
+    this->ResetView();
+  }
+}
+
+void vtkETFHistogramEditorItem::ResetView()
+{
+  Internals& d = *this->Impl;
+  double bounds[4] = { 0.0, 1.0, 0.0, 1.0 };
+  if (!d.Image->GetFeatureBounds(bounds) && d.Set && d.Set->GetNumberOfFunctions() > 0)
+  {
+    bounds[0] = bounds[2] = std::numeric_limits<double>::max();
+    bounds[1] = bounds[3] = std::numeric_limits<double>::lowest();
+    for (int i = 0; i < d.Set->GetNumberOfFunctions(); ++i)
+    {
+      double center[2], cov[3];
+      d.Set->GetCenter(i, center);
+      d.Set->GetCovariance(i, cov);
+      const double extent[2] = { 2.0 * std::sqrt(cov[0]), 2.0 * std::sqrt(cov[2]) };
+      for (int a = 0; a < 2; ++a)
+      {
+        bounds[2 * a] = std::min(bounds[2 * a], center[a] - extent[a]);
+        bounds[2 * a + 1] = std::max(bounds[2 * a + 1], center[a] + extent[a]);
+      }
+    }
+  }
+  this->SetViewRange(bounds[0], bounds[1], bounds[2], bounds[3]);
+}
+
+void vtkETFHistogramEditorItem::SetViewRange(double x0, double x1, double y0, double y1)
+{
+  if (!(std::isfinite(x0) && std::isfinite(x1) && std::isfinite(y0) && std::isfinite(y1) &&
+        x1 > x0 && y1 > y0))
+  {
+    vtkErrorMacro("SetViewRange needs finite x0 < x1 and y0 < y1, got (" << x0 << ", " << x1
+                                                                       << ", " << y0 << ", " << y1 << ")");
+    return;
+  }
+  double* range = this->Impl->View.Range;
+  range[0] = x0;
+  range[1] = x1;
+  range[2] = y0;
+  range[3] = y1;
+  this->Impl->ViewInitialized = true;
+  this->Modified();
+  this->RequestRender();
+}
+
+double* vtkETFHistogramEditorItem::GetViewRange()
+{
+  this->UpdatePlotRectangle();
+  return this->Impl->View.Range;
+}
+
+void vtkETFHistogramEditorItem::Zoom(double factor, double x, double y)
+{
+  if (!(factor > 0.0) || !std::isfinite(factor))
+  {
+    vtkErrorMacro("Zoom needs a positive factor, got " << factor);
+    return;
+  }
+  this->UpdatePlotRectangle();
+  const double scene[2] = { x, y };
+  this->Impl->View.ZoomAbout(scene, factor);
+  this->Modified();
+  this->RequestRender();
+}
+
+void vtkETFHistogramEditorItem::Pan(double dx, double dy)
+{
+  this->UpdatePlotRectangle();
+  this->Impl->View.PanByPixels(dx, dy);
+  this->Modified();
+  this->RequestRender();
+}
+
+void vtkETFHistogramEditorItem::GetPlotRectangle(double rectangle[4])
+{
+  this->UpdatePlotRectangle();
+  std::copy(this->Impl->View.Plot, this->Impl->View.Plot + 4, rectangle);
+}
+
+void vtkETFHistogramEditorItem::SceneToFeature(const double scene[2], double feature[2])
+{
+  this->UpdatePlotRectangle();
+  this->Impl->View.ToFeature(scene, feature);
+}
+
+void vtkETFHistogramEditorItem::FeatureToScene(const double feature[2], double scene[2])
+{
+  this->UpdatePlotRectangle();
+  this->Impl->View.ToScene(feature, scene);
+}
+
+bool vtkETFHistogramEditorItem::GetHandlePosition(int kind, int sign, double scene[2])
+{
+  if (this->SelectedFunction < 0 || kind < 0 || kind > 2)
+  {
+    return false;
+  }
+  this->UpdatePlotRectangle();
+  const HandleKind kinds[3] = { HandleKind::MajorAxis, HandleKind::MinorAxis, HandleKind::Rotation };
+  const EllipseFrame frame = EllipseFrame::FromSet(this->Impl->Set, this->SelectedFunction);
+  for (const Handle& h : frame.Handles())
+  {
+    if (h.Kind == kinds[kind] && (h.Sign == sign || kind == 2))
+    {
+      this->Impl->View.ToScene(h.Feature, scene);
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+// Operations
+void vtkETFHistogramEditorItem::SubdivideSelectedFunction()
+{
+  if (this->SelectedFunction >= 0)
+  {
+    this->Impl->Set->Subdivide(this->SelectedFunction);
+  }
+}
+
+void vtkETFHistogramEditorItem::RemoveSelectedFunction()
+{
+  if (this->SelectedFunction >= 0)
+  {
+    const int index = this->SelectedFunction;
+    this->SetSelectedFunction(-1);
+    this->Impl->Set->RemoveFunction(index);
+  }
+}
+
+void vtkETFHistogramEditorItem::ToggleSelectedVisibility()
+{
+  if (this->SelectedFunction >= 0)
+  {
+    vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
+    set->SetVisibility(this->SelectedFunction, !set->GetVisibility(this->SelectedFunction));
+  }
+}
+
+void vtkETFHistogramEditorItem::ToggleSelectedLock()
+{
+  if (this->SelectedFunction >= 0)
+  {
+    vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
+    set->SetLocked(this->SelectedFunction, !set->GetLocked(this->SelectedFunction));
+  }
+}
+
+void vtkETFHistogramEditorItem::GetPaletteColor(int index, double rgb[3])
+{
+  const int n = GetNumberOfPaletteColors();
+  const int i = ((index % n) + n) % n;
+  std::copy(Palette[i], Palette[i] + 3, rgb);
+}
+
+void vtkETFHistogramEditorItem::CycleSelectedColor()
+{
+  if (this->SelectedFunction < 0)
+  {
+    return;
+  }
+  // The palette entry after the current colour (the first one when the
+  // current colour is not from the palette, e.g. an automatic colour).
+  double color[3];
+  this->Impl->Set->GetColor(this->SelectedFunction, color);
+  int next = 0;
+  for (int i = 0; i < GetNumberOfPaletteColors(); ++i)
+  {
+    if (color[0] == Palette[i][0] && color[1] == Palette[i][1] && color[2] == Palette[i][2])
+    {
+      next = i + 1;
+    }
+  }
+  GetPaletteColor(next, color);
+  this->Impl->Set->SetColor(this->SelectedFunction, color[0], color[1], color[2]);
+}
+
+void vtkETFHistogramEditorItem::ChangeSelectedOpacity(int steps)
+{
+  if (this->SelectedFunction < 0 || steps == 0)
+  {
+    return;
+  }
+  const double opacity = this->Impl->Set->GetPeakOpacity(this->SelectedFunction);
+  const double base = (opacity <= 0.0 && steps > 0) ? 0.01 / OpacityStep : opacity;
+  const double value = std::min(1.0, base * std::pow(OpacityStep, steps));
+  this->Impl->Set->SetPeakOpacity(this->SelectedFunction, value);
+}
+
+int vtkETFHistogramEditorItem::AddFunctionAt(double x, double y)
+{
+  Internals& d = *this->Impl;
+  if (!d.Set)
+  {
+    vtkErrorMacro("AddFunctionAt needs a transfer function (SetTransferFunction)");
+    return -1;
+  }
+  this->UpdatePlotRectangle();
+  const double center[2] = { x, y };
+  const double rx = (d.View.Range[1] - d.View.Range[0]) / 20.0;
+  const double ry = (d.View.Range[3] - d.View.Range[2]) / 20.0;
+  double color[3];
+  GetPaletteColor(d.Set->GetNumberOfFunctions(), color);
+  const int index = d.Set->AddFunctionFromRadii(
+    center, std::max(rx, ry), std::min(rx, ry), rx >= ry ? 0.0 : 90.0, 0.2, color);
+  this->SetSelectedFunction(index);
+  return index;
+}
+
+void vtkETFHistogramEditorItem::AssignAutomaticColors()
+{
+  if (this->Impl->Set)
+  {
+    this->Impl->Set->AssignAutomaticColors();
+  }
+}
+
+bool vtkETFHistogramEditorItem::Undo()
+{
+  return this->Impl->Set && this->Impl->Mode == DragMode::None && this->Impl->Set->Undo();
+}
+
+bool vtkETFHistogramEditorItem::Redo()
+{
+  return this->Impl->Set && this->Impl->Mode == DragMode::None && this->Impl->Set->Redo();
+}
+
+bool vtkETFHistogramEditorItem::Save()
+{
+  if (!this->Impl->Set || !this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("Save needs a transfer function and a FileName");
+    return false;
+  }
+  vtkNew<vtkETFJSONWriter> writer;
+  writer->SetFileName(this->FileName);
+  return writer->WriteSet(this->Impl->Set);
+}
+
+bool vtkETFHistogramEditorItem::Load()
+{
+  if (!this->Impl->Set || !this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("Load needs a transfer function and a FileName");
+    return false;
+  }
+  vtkNew<vtkETFJSONReader> reader;
+  reader->SetFileName(this->FileName);
+  return reader->ReadInto(this->Impl->Set);
+}
+
+bool vtkETFHistogramEditorItem::InsertComponentByEM()
+{
+  return this->FitWithFilter(1, "Insert by EM");
+}
+
+bool vtkETFHistogramEditorItem::RefitUnlockedFunctions()
+{
+  return this->FitWithFilter(0, "Refit unlocked");
+}
+
+bool vtkETFHistogramEditorItem::FitWithFilter(int insert, const char* label)
+{
+  Internals& d = *this->Impl;
+  if (!d.Set || !d.Filter)
+  {
+    vtkErrorMacro(<< label << " needs a transfer function and a mixture filter (SetMixtureFilter)");
+    return false;
+  }
+  if (d.Set == d.Filter->GetTransferFunction())
+  {
+    vtkErrorMacro(<< label << ": the edited set is the filter's own output, which the fit "
+                  "rewrites; give the editor a copy (DeepCopy)");
+    return false;
+  }
+  const int k = d.Set->GetNumberOfFunctions();
+  if (insert == 0 && k == 0)
+  {
+    return false;
+  }
+  // Keep the filter's settings: the application owns the filter.
+  vtkGMMHistogramFilter* filter = d.Filter;
+  const int mode = filter->GetFittingMode();
+  const int toInsert = filter->GetNumberOfComponentsToInsert();
+  const int maximum = filter->GetMaximumNumberOfComponents();
+  vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> previousModel = filter->GetInputModel();
+
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> model;
+  model->DeepCopy(d.Set);
+  filter->SetInputModel(model);
+  filter->SetFittingModeToMultiRound();
+  bool ok = false;
+  if (insert > 0)
+  {
+    filter->SetMaximumNumberOfComponents(std::min(vtkGMMHistogramFilter::GetComponentLimit(),
+      std::max(maximum, k + insert)));
+    ok = filter->InsertComponents(insert) > 0;
+  }
+  else
+  {
+    filter->SetNumberOfComponentsToInsert(0);
+    filter->SetMaximumNumberOfComponents(std::min(k, vtkGMMHistogramFilter::GetComponentLimit()));
+    filter->Update();
+    ok = filter->GetTransferFunction()->GetNumberOfFunctions() == k;
+  }
+  if (ok)
+  {
+    d.Set->BeginEdit(label);
+    d.Set->CopyFunctions(filter->GetTransferFunction());
+    d.Set->EndEdit();
+  }
+  filter->SetInputModel(previousModel);
+  filter->SetFittingMode(mode);
+  filter->SetNumberOfComponentsToInsert(toInsert);
+  filter->SetMaximumNumberOfComponents(maximum);
+  if (ok && insert > 0)
+  {
+    this->SetSelectedFunction(d.Set->GetNumberOfFunctions() - 1);
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+double vtkETFHistogramEditorItem::GetVoxelFraction(int index)
+{
+  Internals& d = *this->Impl;
+  vtkImageData* histogram = d.Image->GetHistogram();
+  if (!d.Set || !histogram || index < 0 || index >= d.Set->GetNumberOfFunctions() ||
+    !histogram->GetPointData()->GetScalars())
+  {
+    return 0.0;
+  }
+  const vtkMTimeType time = std::max(d.Set->GetMTime(), histogram->GetMTime());
+  if (time > d.FractionsTime || d.Fractions.size() != static_cast<std::size_t>(d.Set->GetNumberOfFunctions()))
+  {
+    d.FractionsTime = time;
+    const int k = d.Set->GetNumberOfFunctions();
+    d.Fractions.assign(k, 0.0);
+    // log(w_j) - log det(Sigma_j)/2 and the whitening of each ETF.
+    std::vector<double> offsets(k), whitening(4 * k), centers(2 * k);
+    for (int j = 0; j < k; ++j)
+    {
+      double cov[3];
+      d.Set->GetCovariance(j, cov);
+      d.Set->GetWhitening(j, &whitening[4 * j]);
+      d.Set->GetCenter(j, &centers[2 * j]);
+      offsets[j] = std::log(std::max(d.Set->GetWeight(j), 1e-300)) -
+        0.5 * std::log(cov[0] * cov[2] - cov[1] * cov[1]);
+    }
+    vtkDataArray* counts = histogram->GetPointData()->GetScalars();
+    double total = 0.0;
+    for (vtkIdType b = 0; b < counts->GetNumberOfTuples(); ++b)
+    {
+      const double c = counts->GetComponent(b, 0);
+      if (!(c > 0.0))
+      {
+        continue;
+      }
+      double x[3];
+      histogram->GetPoint(b, x);
+      int best = 0;
+      double bestLog = -std::numeric_limits<double>::infinity();
+      for (int j = 0; j < k; ++j)
+      {
+        const double* w = &whitening[4 * j];
+        const double dx = x[0] - centers[2 * j], dy = x[1] - centers[2 * j + 1];
+        const double u = w[0] * dx + w[1] * dy, v = w[2] * dx + w[3] * dy;
+        const double l = offsets[j] - 0.5 * (u * u + v * v);
+        if (l > bestLog)
+        {
+          bestLog = l;
+          best = j;
+        }
+      }
+      d.Fractions[best] += c;
+      total += c;
+    }
+    for (double& f : d.Fractions)
+    {
+      f = total > 0.0 ? f / total : 0.0;
+    }
+  }
+  return d.Fractions[index];
+}
+
+std::string vtkETFHistogramEditorItem::GetReadoutText()
+{
+  const int i = this->SelectedFunction;
+  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
+  if (!set || i < 0)
+  {
+    return "";
+  }
+  double center[2], radii[2];
+  set->GetCenter(i, center);
+  set->GetRadii(i, radii);
+  char text[512];
+  std::snprintf(text, sizeof text,
+    "ETF %d%s%s\ncentre   (%.4g, %.4g)\nradii    (%.4g, %.4g)\nangle    %.1f deg\n"
+    "opacity  %.3f\nweight   %.4f\nvoxels   %.2f %%",
+    i, set->GetVisibility(i) ? "" : "  hidden", set->GetLocked(i) ? "  locked" : "", center[0],
+    center[1], radii[0], radii[1], set->GetAngle(i), set->GetPeakOpacity(i), set->GetWeight(i),
+    100.0 * this->GetVoxelFraction(i));
+  return text;
+}
+
+//------------------------------------------------------------------------------
+bool vtkETFHistogramEditorItem::Paint(vtkContext2D* painter)
+{
+  Internals& d = *this->Impl;
+  this->UpdatePlotRectangle();
+  const etf_editor::ViewMapping& view = d.View;
+  const double* plot = view.Plot;
+  // Whole-item background, then the plot.
+  const float width = static_cast<float>(plot[0] + plot[2] + this->Margins[2]);
+  const float height = static_cast<float>(plot[1] + plot[3] + this->Margins[3]);
+  painter->GetPen()->SetLineType(vtkPen::NO_PEN);
+  painter->GetBrush()->SetColorF(0.14, 0.14, 0.16, 1.0);
+  painter->DrawRect(0.0f, 0.0f, width, height);
+  painter->GetBrush()->SetColorF(d.Image->GetBackgroundColor()[0], d.Image->GetBackgroundColor()[1],
+    d.Image->GetBackgroundColor()[2], 1.0);
+  painter->DrawRect(static_cast<float>(plot[0]), static_cast<float>(plot[1]),
+    static_cast<float>(plot[2]), static_cast<float>(plot[3]));
+  painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
+
+  int clip[4] = { static_cast<int>(plot[0]), static_cast<int>(plot[1]), static_cast<int>(plot[2]),
+    static_cast<int>(plot[3]) };
+  painter->GetDevice()->SetClipping(clip);
+  painter->GetDevice()->EnableClipping(true);
+  // The histogram in feature units: push feature -> scene.
+  vtkNew<vtkTransform2D> toScene;
+  toScene->Translate(plot[0] - view.Range[0] / view.UnitsPerPixel(0),
+    plot[1] - view.Range[2] / view.UnitsPerPixel(1));
+  toScene->Scale(1.0 / view.UnitsPerPixel(0), 1.0 / view.UnitsPerPixel(1));
+  painter->PushMatrix();
+  painter->AppendTransform(toScene);
+  d.Image->Paint(painter);
+  painter->PopMatrix();
+
+  if (d.Set)
+  {
+    for (int pass = 0; pass < 2; ++pass) // the selected ETF last, on top
+    {
+      for (int i = 0; i < d.Set->GetNumberOfFunctions(); ++i)
+      {
+        if ((i == this->SelectedFunction) != (pass == 1))
+        {
+          continue;
+        }
+        etf_editor::FunctionStyle style;
+        d.Set->GetColor(i, style.Color);
+        style.Visible = d.Set->GetVisibility(i);
+        style.Locked = d.Set->GetLocked(i);
+        style.Selected = i == this->SelectedFunction;
+        style.Index = i;
+        const EllipseFrame frame = EllipseFrame::FromSet(d.Set, i);
+        etf_editor::DrawFunction(painter, frame, view, style);
+        if (style.Selected)
+        {
+          etf_editor::DrawHandles(painter, frame, view);
+        }
+      }
+    }
+  }
+  painter->GetDevice()->EnableClipping(false);
+
+  std::string labels[2] = { "feature 0", "feature 1" };
+  if (d.Set)
+  {
+    labels[0] = d.Set->GetFeatureSpace()->GetAxisLabel(0);
+    labels[1] = d.Set->GetFeatureSpace()->GetAxisLabel(1);
+  }
+  etf_editor::DrawAxes(painter, view, labels[0], labels[1]);
+
+  const float right = static_cast<float>(plot[0] + plot[2]) - 6.0f;
+  const float top = static_cast<float>(plot[1] + plot[3]) - 6.0f;
+  if (this->ReadoutVisible && this->SelectedFunction >= 0)
+  {
+    d.Readout->SetText(this->GetReadoutText().c_str());
+    d.Readout->SetPosition(right, top);
+    d.Readout->Paint(painter);
+  }
+  if (this->HelpVisible)
+  {
+    d.Help->SetPosition(static_cast<float>(plot[0] + 0.5 * plot[2]), static_cast<float>(plot[1] + 0.5 * plot[3]));
+    d.Help->Paint(painter);
+  }
+  else
+  {
+    d.Hint->SetPosition(static_cast<float>(plot[0]) + 6.0f, top);
+    d.Hint->Paint(painter);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Events
+bool vtkETFHistogramEditorItem::Hit(const vtkContextMouseEvent&)
+{
+  // The item fills its scene: every press, wheel and key is ours.
+  return this->GetVisible();
+}
+
+int vtkETFHistogramEditorItem::PickFunction(const double scene[2])
+{
+  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
+  if (!set)
+  {
+    return -1;
+  }
+  double feature[2];
+  this->Impl->View.ToFeature(scene, feature);
+  int best = -1;
+  double bestDistance = 1.0; // inside the 1-sigma ellipse
+  for (int i = 0; i < set->GetNumberOfFunctions(); ++i)
+  {
+    const double distance = EllipseFrame::FromSet(set, i).MahalanobisDistance(feature);
+    if (distance <= bestDistance)
+    {
+      bestDistance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent& mouse)
+{
+  Internals& d = *this->Impl;
+  if (d.Mode != DragMode::None)
+  {
+    return true;
+  }
+  this->UpdatePlotRectangle();
+  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
+  std::copy(scene, scene + 2, d.LastScene);
+  std::copy(scene, scene + 2, d.MouseScene);
+  d.View.ToFeature(scene, d.LastFeature);
+  std::copy(d.LastFeature, d.LastFeature + 2, d.PressFeature);
+  const bool shift = (mouse.GetModifiers() & vtkContextMouseEvent::SHIFT_MODIFIER) != 0;
+
+  if (mouse.GetButton() == vtkContextMouseEvent::MIDDLE_BUTTON ||
+    mouse.GetButton() == vtkContextMouseEvent::RIGHT_BUTTON)
+  {
+    d.Mode = DragMode::Pan;
+    this->InvokeEvent(vtkCommand::StartInteractionEvent);
+    return true;
+  }
+  if (mouse.GetButton() != vtkContextMouseEvent::LEFT_BUTTON || !d.Set)
+  {
+    return false;
+  }
+  const char* label = nullptr;
+  if (this->SelectedFunction >= 0)
+  {
+    d.Start = EllipseFrame::FromSet(d.Set, this->SelectedFunction);
+    d.Grabbed = etf_editor::PickHandle(d.Start, d.View, scene, HandleTolerancePixels);
+    if (d.Grabbed.Kind == HandleKind::Rotation)
+    {
+      d.Mode = DragMode::Rotate;
+      const double v[2] = { d.LastFeature[0] - d.Start.Center[0], d.LastFeature[1] - d.Start.Center[1] };
+      d.LastAngle = AngleOf(v);
+      label = "Rotate";
+    }
+    else if (d.Grabbed.Kind != HandleKind::None)
+    {
+      d.Mode = DragMode::Scale;
+      d.ScaleBoth = shift;
+      label = "Scale";
+    }
+  }
+  if (d.Mode == DragMode::None)
+  {
+    const int picked = shift ? -1 : this->PickFunction(scene);
+    if (picked >= 0)
+    {
+      this->SetSelectedFunction(picked);
+      d.Mode = DragMode::Translate;
+      label = "Translate";
+    }
+    else if (shift && d.View.InsidePlot(scene))
+    {
+      d.Mode = DragMode::Add;
+      label = "Add";
+    }
+    else
+    {
+      this->SetSelectedFunction(-1);
+      return true;
+    }
+  }
+  d.Set->BeginEdit(label);
+  d.EditOpen = true;
+  if (d.Mode == DragMode::Add)
+  {
+    this->AddFunctionAt(d.PressFeature[0], d.PressFeature[1]);
+  }
+  this->InvokeEvent(vtkCommand::StartInteractionEvent);
+  return true;
+}
+
+bool vtkETFHistogramEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse)
+{
+  Internals& d = *this->Impl;
+  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
+  std::copy(scene, scene + 2, d.MouseScene);
+  if (d.Mode == DragMode::None)
+  {
+    return false;
+  }
+  if (d.Mode == DragMode::Pan)
+  {
+    d.View.PanByPixels(scene[0] - d.LastScene[0], scene[1] - d.LastScene[1]);
+    std::copy(scene, scene + 2, d.LastScene);
+    this->Modified();
+    this->RequestRender();
+    this->InvokeEvent(vtkCommand::InteractionEvent);
+    return true;
+  }
+  double feature[2];
+  d.View.ToFeature(scene, feature);
+  vtkEllipsoidalGaussianTransferFunction* set = d.Set;
+  const int i = this->SelectedFunction;
+  if (i >= 0 && i < set->GetNumberOfFunctions())
+  {
+    switch (d.Mode)
+    {
+      case DragMode::Translate:
+        set->Translate(i, feature[0] - d.LastFeature[0], feature[1] - d.LastFeature[1]);
+        break;
+      case DragMode::Scale:
+      {
+        // The factor is the mouse's projection on the grabbed axis over the
+        // axis radius at the press: the handle follows the mouse along it.
+        const bool major = d.Grabbed.Kind == HandleKind::MajorAxis;
+        const double* axis = major ? d.Start.Major : d.Start.Minor;
+        const double radius = major ? d.Start.Radii[0] : d.Start.Radii[1];
+        const double along = d.Grabbed.Sign *
+          ((feature[0] - d.Start.Center[0]) * axis[0] + (feature[1] - d.Start.Center[1]) * axis[1]);
+        const double factor = std::max(along / radius, 0.02);
+        double r0 = d.Start.Radii[0], r1 = d.Start.Radii[1];
+        if (d.ScaleBoth || major)
+        {
+          r0 *= factor;
+        }
+        if (d.ScaleBoth || !major)
+        {
+          r1 *= factor;
+        }
+        double covariance[3];
+        etf_editor::CovarianceFromAxes(d.Start.Major, r0, r1, covariance);
+        set->SetCovariance(i, covariance);
+        break;
+      }
+      case DragMode::Rotate:
+      {
+        const double v[2] = { feature[0] - d.Start.Center[0], feature[1] - d.Start.Center[1] };
+        const double angle = AngleOf(v);
+        set->Rotate(i, WrapDegrees(angle - d.LastAngle));
+        d.LastAngle = angle;
+        break;
+      }
+      case DragMode::Add:
+      {
+        // The drag's offsets are the 1-sigma extents along the feature axes.
+        const double minimum[2] = { 2.0 * d.View.UnitsPerPixel(0), 2.0 * d.View.UnitsPerPixel(1) };
+        const double sx = std::max(std::fabs(feature[0] - d.PressFeature[0]), minimum[0]);
+        const double sy = std::max(std::fabs(feature[1] - d.PressFeature[1]), minimum[1]);
+        const double covariance[3] = { sx * sx, 0.0, sy * sy };
+        set->SetCovariance(i, covariance);
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  std::copy(scene, scene + 2, d.LastScene);
+  std::copy(feature, feature + 2, d.LastFeature);
+  this->InvokeEvent(vtkCommand::InteractionEvent);
+  return true;
+}
+
+bool vtkETFHistogramEditorItem::MouseButtonReleaseEvent(const vtkContextMouseEvent&)
+{
+  if (this->Impl->Mode == DragMode::None)
+  {
+    return false;
+  }
+  this->EndDrag();
+  return true;
+}
+
+void vtkETFHistogramEditorItem::EndDrag()
+{
+  Internals& d = *this->Impl;
+  d.Mode = DragMode::None;
+  if (d.EditOpen)
+  {
+    d.EditOpen = false;
+    d.Set->EndEdit();
+  }
+  this->InvokeEvent(vtkCommand::EndInteractionEvent);
+  this->RequestRender();
+}
+
+bool vtkETFHistogramEditorItem::MouseWheelEvent(const vtkContextMouseEvent& mouse, int delta)
+{
+  const int modifiers = mouse.GetModifiers();
+  if ((modifiers & (vtkContextMouseEvent::CONTROL_MODIFIER | vtkContextMouseEvent::SHIFT_MODIFIER)) &&
+    this->SelectedFunction >= 0)
+  {
+    this->ChangeSelectedOpacity(delta > 0 ? 1 : -1);
+    return true;
+  }
+  this->Zoom(std::pow(1.2, delta), mouse.GetPos()[0], mouse.GetPos()[1]);
+  return true;
+}
+
+bool vtkETFHistogramEditorItem::KeyPressEvent(const vtkContextKeyEvent& key)
+{
+  vtkRenderWindowInteractor* interactor = key.GetInteractor();
+  if (!interactor || !interactor->GetKeySym())
+  {
+    return false;
+  }
+  const std::string sym = interactor->GetKeySym();
+  const bool ctrl = interactor->GetControlKey() != 0;
+  const bool shift = interactor->GetShiftKey() != 0;
+  const char code = key.GetKeyCode();
+  if (ctrl)
+  {
+    if (sym == "z" || sym == "Z")
+    {
+      shift ? this->Redo() : this->Undo();
+    }
+    else if (sym == "y" || sym == "Y")
+    {
+      this->Redo();
+    }
+    else if (sym == "s" || sym == "S")
+    {
+      this->Save();
+    }
+    else if (sym == "o" || sym == "O")
+    {
+      this->Load();
+    }
+    else
+    {
+      return false;
+    }
+    return true;
+  }
+  if (sym == "h" || sym == "question" || code == '?')
+  {
+    this->SetHelpVisible(!this->HelpVisible);
+  }
+  else if (sym == "t")
+  {
+    this->SetReadoutVisible(!this->ReadoutVisible);
+  }
+  else if (sym == "d")
+  {
+    this->SubdivideSelectedFunction();
+  }
+  else if (sym == "Delete" || sym == "BackSpace" || sym == "x")
+  {
+    this->RemoveSelectedFunction();
+  }
+  else if (sym == "a")
+  {
+    double feature[2];
+    this->UpdatePlotRectangle();
+    const double* at = this->Impl->MouseScene;
+    if (at[0] < 0.0)
+    {
+      const double* plot = this->Impl->View.Plot;
+      const double middle[2] = { plot[0] + 0.5 * plot[2], plot[1] + 0.5 * plot[3] };
+      this->Impl->View.ToFeature(middle, feature);
+    }
+    else
+    {
+      this->Impl->View.ToFeature(at, feature);
+    }
+    this->AddFunctionAt(feature[0], feature[1]);
+  }
+  else if (sym == "v")
+  {
+    this->ToggleSelectedVisibility();
+  }
+  else if (sym == "l")
+  {
+    this->ToggleSelectedLock();
+  }
+  else if (sym == "C" || (sym == "c" && shift))
+  {
+    this->AssignAutomaticColors();
+  }
+  else if (sym == "c")
+  {
+    this->CycleSelectedColor();
+  }
+  else if (sym == "plus" || sym == "equal" || sym == "KP_Add" || code == '+')
+  {
+    this->ChangeSelectedOpacity(1);
+  }
+  else if (sym == "minus" || sym == "KP_Subtract" || code == '-')
+  {
+    this->ChangeSelectedOpacity(-1);
+  }
+  else if (sym == "i")
+  {
+    this->InsertComponentByEM();
+  }
+  else if (sym == "g")
+  {
+    this->RefitUnlockedFunctions();
+  }
+  else if (sym == "Tab" || sym == "n")
+  {
+    this->SelectNextFunction();
+  }
+  else if (sym == "Escape")
+  {
+    this->SetSelectedFunction(-1);
+  }
+  else if (sym == "Home" || sym == "0")
+  {
+    this->ResetView();
+  }
+  else
+  {
+    return false;
+  }
+  this->RequestRender();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkETFHistogramEditorItem::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const double* range = this->Impl->View.Range;
+  os << indent << "TransferFunction: " << this->Impl->Set.GetPointer() << "\n";
+  os << indent << "Histogram: " << this->GetHistogram() << "\n";
+  os << indent << "MixtureFilter: " << this->Impl->Filter.GetPointer() << "\n";
+  os << indent << "SelectedFunction: " << this->SelectedFunction << "\n";
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ViewRange: " << range[0] << " " << range[1] << " " << range[2] << " " << range[3] << "\n";
+  os << indent << "Margins: " << this->Margins[0] << " " << this->Margins[1] << " " << this->Margins[2]
+     << " " << this->Margins[3] << "\n";
+  os << indent << "HelpVisible: " << this->HelpVisible << "\n";
+  os << indent << "ReadoutVisible: " << this->ReadoutVisible << "\n";
+}
