@@ -4,12 +4,14 @@ set(classes
   vtkETFHistogramImageItem)
 
 # Plain C++ helpers (not wrapped, not installed): view mapping, ellipse
-# geometry and handle hit-testing.
+# geometry and handle hit-testing, drawing, voxel fractions and EM actions.
 set(private_sources
   vtkETFEditorGeometry.cxx
+  vtkETFEditorMixtureActions.cxx
   vtkETFEditorPainting.cxx)
 set(private_headers
   vtkETFEditorGeometry.h
+  vtkETFEditorMixtureActions.h
   vtkETFEditorPainting.h)
 
 vtk_module_add_module(vtketf::ETFInteractionEditor

@@ -1,6 +1,7 @@
 #include "vtkETFHistogramEditorItem.h"
 
 #include "vtkETFEditorGeometry.h"
+#include "vtkETFEditorMixtureActions.h"
 #include "vtkETFEditorPainting.h"
 #include "vtkETFEditorTextOverlay.h"
 #include "vtkETFFeatureSpace.h"
@@ -539,61 +540,15 @@ bool vtkETFHistogramEditorItem::RefitUnlockedFunctions()
 
 bool vtkETFHistogramEditorItem::FitWithFilter(int insert, const char* label)
 {
-  Internals& d = *this->Impl;
-  if (!d.Set || !d.Filter)
+  std::string error;
+  const bool ok = etf_editor::FitWithFilter(this->Impl->Filter, this->Impl->Set, insert, label, error);
+  if (!ok)
   {
-    vtkErrorMacro(<< label << " needs a transfer function and a mixture filter (SetMixtureFilter)");
-    return false;
+    vtkErrorMacro(<< error);
   }
-  if (d.Set == d.Filter->GetTransferFunction())
+  else if (insert > 0)
   {
-    vtkErrorMacro(<< label << ": the edited set is the filter's own output, which the fit "
-                  "rewrites; give the editor a copy (DeepCopy)");
-    return false;
-  }
-  const int k = d.Set->GetNumberOfFunctions();
-  if (insert == 0 && k == 0)
-  {
-    return false;
-  }
-  // Keep the filter's settings: the application owns the filter.
-  vtkGMMHistogramFilter* filter = d.Filter;
-  const int mode = filter->GetFittingMode();
-  const int toInsert = filter->GetNumberOfComponentsToInsert();
-  const int maximum = filter->GetMaximumNumberOfComponents();
-  vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> previousModel = filter->GetInputModel();
-
-  vtkNew<vtkEllipsoidalGaussianTransferFunction> model;
-  model->DeepCopy(d.Set);
-  filter->SetInputModel(model);
-  filter->SetFittingModeToMultiRound();
-  bool ok = false;
-  if (insert > 0)
-  {
-    filter->SetMaximumNumberOfComponents(std::min(vtkGMMHistogramFilter::GetComponentLimit(),
-      std::max(maximum, k + insert)));
-    ok = filter->InsertComponents(insert) > 0;
-  }
-  else
-  {
-    filter->SetNumberOfComponentsToInsert(0);
-    filter->SetMaximumNumberOfComponents(std::min(k, vtkGMMHistogramFilter::GetComponentLimit()));
-    filter->Update();
-    ok = filter->GetTransferFunction()->GetNumberOfFunctions() == k;
-  }
-  if (ok)
-  {
-    d.Set->BeginEdit(label);
-    d.Set->CopyFunctions(filter->GetTransferFunction());
-    d.Set->EndEdit();
-  }
-  filter->SetInputModel(previousModel);
-  filter->SetFittingMode(mode);
-  filter->SetNumberOfComponentsToInsert(toInsert);
-  filter->SetMaximumNumberOfComponents(maximum);
-  if (ok && insert > 0)
-  {
-    this->SetSelectedFunction(d.Set->GetNumberOfFunctions() - 1);
+    this->SetSelectedFunction(this->Impl->Set->GetNumberOfFunctions() - 1);
   }
   return ok;
 }
@@ -603,62 +558,18 @@ double vtkETFHistogramEditorItem::GetVoxelFraction(int index)
 {
   Internals& d = *this->Impl;
   vtkImageData* histogram = d.Image->GetHistogram();
-  if (!d.Set || !histogram || index < 0 || index >= d.Set->GetNumberOfFunctions() ||
-    !histogram->GetPointData()->GetScalars())
+  if (!d.Set || !histogram || index < 0 || index >= d.Set->GetNumberOfFunctions())
   {
     return 0.0;
   }
   const vtkMTimeType time = std::max(d.Set->GetMTime(), histogram->GetMTime());
-  if (time > d.FractionsTime || d.Fractions.size() != static_cast<std::size_t>(d.Set->GetNumberOfFunctions()))
+  if (time > d.FractionsTime ||
+    d.Fractions.size() != static_cast<std::size_t>(d.Set->GetNumberOfFunctions()))
   {
     d.FractionsTime = time;
-    const int k = d.Set->GetNumberOfFunctions();
-    d.Fractions.assign(k, 0.0);
-    // log(w_j) - log det(Sigma_j)/2 and the whitening of each ETF.
-    std::vector<double> offsets(k), whitening(4 * k), centers(2 * k);
-    for (int j = 0; j < k; ++j)
-    {
-      double cov[3];
-      d.Set->GetCovariance(j, cov);
-      d.Set->GetWhitening(j, &whitening[4 * j]);
-      d.Set->GetCenter(j, &centers[2 * j]);
-      offsets[j] = std::log(std::max(d.Set->GetWeight(j), 1e-300)) -
-        0.5 * std::log(cov[0] * cov[2] - cov[1] * cov[1]);
-    }
-    vtkDataArray* counts = histogram->GetPointData()->GetScalars();
-    double total = 0.0;
-    for (vtkIdType b = 0; b < counts->GetNumberOfTuples(); ++b)
-    {
-      const double c = counts->GetComponent(b, 0);
-      if (!(c > 0.0))
-      {
-        continue;
-      }
-      double x[3];
-      histogram->GetPoint(b, x);
-      int best = 0;
-      double bestLog = -std::numeric_limits<double>::infinity();
-      for (int j = 0; j < k; ++j)
-      {
-        const double* w = &whitening[4 * j];
-        const double dx = x[0] - centers[2 * j], dy = x[1] - centers[2 * j + 1];
-        const double u = w[0] * dx + w[1] * dy, v = w[2] * dx + w[3] * dy;
-        const double l = offsets[j] - 0.5 * (u * u + v * v);
-        if (l > bestLog)
-        {
-          bestLog = l;
-          best = j;
-        }
-      }
-      d.Fractions[best] += c;
-      total += c;
-    }
-    for (double& f : d.Fractions)
-    {
-      f = total > 0.0 ? f / total : 0.0;
-    }
+    d.Fractions = etf_editor::VoxelFractions(d.Set, histogram);
   }
-  return d.Fractions[index];
+  return index < static_cast<int>(d.Fractions.size()) ? d.Fractions[index] : 0.0;
 }
 
 std::string vtkETFHistogramEditorItem::GetReadoutText()

@@ -303,5 +303,18 @@ int main(int argc, char* argv[])
     ETF_CHECK(item->GetSelectedFunction() == -1);
     ETF_CHECK(events->Starts == 0 && events->Ends == 0);
   }
+  // A click on an ETF (press and release, no move) selects it and is no undo step.
+  {
+    double c[2];
+    set->GetCenter(h, c);
+    int at[2];
+    scene.ToPixel(c, at);
+    const int steps = set->GetNumberOfUndoSteps();
+    const vtkMTimeType time = set->GetMTime();
+    scene.Mouse(vtkCommand::LeftButtonPressEvent, at[0], at[1]);
+    scene.Mouse(vtkCommand::LeftButtonReleaseEvent, at[0], at[1]);
+    ETF_CHECK(item->GetSelectedFunction() == h);
+    ETF_CHECK(set->GetNumberOfUndoSteps() == steps && set->GetMTime() == time);
+  }
   return ETF_TEST_RESULT();
 }
