@@ -272,8 +272,10 @@ int main(int argc, char* argv[])
     ETF_CHECK(!item->RefitUnlockedFunctions());
     item->SetTransferFunction(set);
     item->SetViewRange(1.0, 0.0, 0.0, 1.0);
-    std::printf("misuse: %d errors, last: %s\n", messages->GetErrors(), messages->GetLast().c_str());
-    ETF_CHECK(messages->GetErrors() == 5);
+    const bool named = messages->GetLast().find("SetViewRange needs finite x0 < x1") != std::string::npos;
+    std::printf("misuse: %d errors caught (5 expected), the last one names SetViewRange: %s\n",
+      messages->GetErrors(), named ? "yes" : "no");
+    ETF_CHECK(messages->GetErrors() == 5 && named);
     ETF_CHECK(BitwiseEqual(Snapshot(set), before));
   }
   return ETF_TEST_RESULT();
