@@ -6,10 +6,12 @@ set(classes
 # Plain C++ helpers (not wrapped, not installed): view mapping, ellipse
 # geometry and handle hit-testing, drawing, voxel fractions and EM actions.
 set(private_sources
+  vtkETFEditorDrag.cxx
   vtkETFEditorGeometry.cxx
   vtkETFEditorMixtureActions.cxx
   vtkETFEditorPainting.cxx)
 set(private_headers
+  vtkETFEditorDrag.h
   vtkETFEditorGeometry.h
   vtkETFEditorMixtureActions.h
   vtkETFEditorPainting.h)

@@ -1,5 +1,6 @@
 #include "vtkETFHistogramEditorItem.h"
 
+#include "vtkETFEditorDrag.h"
 #include "vtkETFEditorGeometry.h"
 #include "vtkETFEditorMixtureActions.h"
 #include "vtkETFEditorPainting.h"
@@ -28,49 +29,22 @@
 #include "vtkTransform2D.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
 #include <vector>
 
+using etf_editor::DragMode;
 using etf_editor::EllipseFrame;
 using etf_editor::Handle;
 using etf_editor::HandleKind;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 constexpr double HandleTolerancePixels = 7.0;
 constexpr double OpacityStep = 1.25;
-
-enum class DragMode
-{
-  None,
-  Translate,
-  Scale,
-  Rotate,
-  Add,
-  Pan
-};
-
-// Angle of v in degrees, and a difference wrapped to (-180, 180].
-double AngleOf(const double v[2])
-{
-  return std::atan2(v[1], v[0]) * 180.0 / Pi;
-}
-double WrapDegrees(double a)
-{
-  while (a > 180.0)
-  {
-    a -= 360.0;
-  }
-  while (a <= -180.0)
-  {
-    a += 360.0;
-  }
-  return a;
-}
 
 const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
   { 0.000, 0.627, 0.529 }, { 0.953, 0.608, 0.498 }, { 0.569, 0.820, 0.761 },
@@ -90,15 +64,9 @@ struct vtkETFHistogramEditorItem::Internals
   bool ViewInitialized = false;
 
   // The drag in progress.
-  DragMode Mode = DragMode::None;
+  etf_editor::DragEdit Drag;
   bool EditOpen = false;
   double LastScene[2] = { 0.0, 0.0 };
-  double LastFeature[2] = { 0.0, 0.0 };
-  double PressFeature[2] = { 0.0, 0.0 };
-  EllipseFrame Start;          // the selected ETF at the press
-  Handle Grabbed;              // the handle being dragged
-  bool ScaleBoth = false;
-  double LastAngle = 0.0;      // rotation: mouse angle about the centre at the last event
   double MouseScene[2] = { -1.0, -1.0 }; // last mouse position (for "a")
 
   // Voxel fractions, recomputed when the set or the histogram changes.
@@ -496,12 +464,12 @@ void vtkETFHistogramEditorItem::AssignAutomaticColors()
 
 bool vtkETFHistogramEditorItem::Undo()
 {
-  return this->Impl->Set && this->Impl->Mode == DragMode::None && this->Impl->Set->Undo();
+  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Undo();
 }
 
 bool vtkETFHistogramEditorItem::Redo()
 {
-  return this->Impl->Set && this->Impl->Mode == DragMode::None && this->Impl->Set->Redo();
+  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Redo();
 }
 
 bool vtkETFHistogramEditorItem::Save()
@@ -716,7 +684,7 @@ int vtkETFHistogramEditorItem::PickFunction(const double scene[2])
 bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent& mouse)
 {
   Internals& d = *this->Impl;
-  if (d.Mode != DragMode::None)
+  if (d.Drag.GetMode() != DragMode::None)
   {
     return true;
   }
@@ -724,14 +692,14 @@ bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent
   const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
   std::copy(scene, scene + 2, d.LastScene);
   std::copy(scene, scene + 2, d.MouseScene);
-  d.View.ToFeature(scene, d.LastFeature);
-  std::copy(d.LastFeature, d.LastFeature + 2, d.PressFeature);
+  double press[2];
+  d.View.ToFeature(scene, press);
   const bool shift = (mouse.GetModifiers() & vtkContextMouseEvent::SHIFT_MODIFIER) != 0;
 
   if (mouse.GetButton() == vtkContextMouseEvent::MIDDLE_BUTTON ||
     mouse.GetButton() == vtkContextMouseEvent::RIGHT_BUTTON)
   {
-    d.Mode = DragMode::Pan;
+    d.Drag.Begin(DragMode::Pan, press, EllipseFrame(), Handle(), false);
     this->InvokeEvent(vtkCommand::StartInteractionEvent);
     return true;
   }
@@ -739,38 +707,31 @@ bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent
   {
     return false;
   }
-  const char* label = nullptr;
+  // What the press grabs: a handle of the selected ETF, else the innermost
+  // ETF under the mouse, else (Shift) empty space for a new ETF.
+  DragMode mode = DragMode::None;
+  EllipseFrame start;
+  Handle grabbed;
   if (this->SelectedFunction >= 0)
   {
-    d.Start = EllipseFrame::FromSet(d.Set, this->SelectedFunction);
-    d.Grabbed = etf_editor::PickHandle(d.Start, d.View, scene, HandleTolerancePixels);
-    if (d.Grabbed.Kind == HandleKind::Rotation)
-    {
-      d.Mode = DragMode::Rotate;
-      const double v[2] = { d.LastFeature[0] - d.Start.Center[0], d.LastFeature[1] - d.Start.Center[1] };
-      d.LastAngle = AngleOf(v);
-      label = "Rotate";
-    }
-    else if (d.Grabbed.Kind != HandleKind::None)
-    {
-      d.Mode = DragMode::Scale;
-      d.ScaleBoth = shift;
-      label = "Scale";
-    }
+    start = EllipseFrame::FromSet(d.Set, this->SelectedFunction);
+    grabbed = etf_editor::PickHandle(start, d.View, scene, HandleTolerancePixels);
+    mode = grabbed.Kind == HandleKind::Rotation ? DragMode::Rotate
+      : grabbed.Kind != HandleKind::None         ? DragMode::Scale
+                                                 : DragMode::None;
   }
-  if (d.Mode == DragMode::None)
+  if (mode == DragMode::None)
   {
     const int picked = shift ? -1 : this->PickFunction(scene);
     if (picked >= 0)
     {
       this->SetSelectedFunction(picked);
-      d.Mode = DragMode::Translate;
-      label = "Translate";
+      start = EllipseFrame::FromSet(d.Set, picked);
+      mode = DragMode::Translate;
     }
     else if (shift && d.View.InsidePlot(scene))
     {
-      d.Mode = DragMode::Add;
-      label = "Add";
+      mode = DragMode::Add;
     }
     else
     {
@@ -778,12 +739,14 @@ bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent
       return true;
     }
   }
-  d.Set->BeginEdit(label);
+  const char* labels[] = { "", "Translate", "Scale", "Rotate", "Add", "Pan" };
+  d.Set->BeginEdit(labels[static_cast<int>(mode)]);
   d.EditOpen = true;
-  if (d.Mode == DragMode::Add)
+  if (mode == DragMode::Add)
   {
-    this->AddFunctionAt(d.PressFeature[0], d.PressFeature[1]);
+    this->AddFunctionAt(press[0], press[1]);
   }
+  d.Drag.Begin(mode, press, start, grabbed, shift);
   this->InvokeEvent(vtkCommand::StartInteractionEvent);
   return true;
 }
@@ -793,85 +756,33 @@ bool vtkETFHistogramEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse
   Internals& d = *this->Impl;
   const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
   std::copy(scene, scene + 2, d.MouseScene);
-  if (d.Mode == DragMode::None)
+  const DragMode mode = d.Drag.GetMode();
+  if (mode == DragMode::None)
   {
     return false;
   }
-  if (d.Mode == DragMode::Pan)
+  if (mode == DragMode::Pan)
   {
     d.View.PanByPixels(scene[0] - d.LastScene[0], scene[1] - d.LastScene[1]);
-    std::copy(scene, scene + 2, d.LastScene);
     this->Modified();
     this->RequestRender();
-    this->InvokeEvent(vtkCommand::InteractionEvent);
-    return true;
   }
-  double feature[2];
-  d.View.ToFeature(scene, feature);
-  vtkEllipsoidalGaussianTransferFunction* set = d.Set;
-  const int i = this->SelectedFunction;
-  if (i >= 0 && i < set->GetNumberOfFunctions())
+  else if (this->SelectedFunction >= 0 && this->SelectedFunction < d.Set->GetNumberOfFunctions())
   {
-    switch (d.Mode)
-    {
-      case DragMode::Translate:
-        set->Translate(i, feature[0] - d.LastFeature[0], feature[1] - d.LastFeature[1]);
-        break;
-      case DragMode::Scale:
-      {
-        // The factor is the mouse's projection on the grabbed axis over the
-        // axis radius at the press: the handle follows the mouse along it.
-        const bool major = d.Grabbed.Kind == HandleKind::MajorAxis;
-        const double* axis = major ? d.Start.Major : d.Start.Minor;
-        const double radius = major ? d.Start.Radii[0] : d.Start.Radii[1];
-        const double along = d.Grabbed.Sign *
-          ((feature[0] - d.Start.Center[0]) * axis[0] + (feature[1] - d.Start.Center[1]) * axis[1]);
-        const double factor = std::max(along / radius, 0.02);
-        double r0 = d.Start.Radii[0], r1 = d.Start.Radii[1];
-        if (d.ScaleBoth || major)
-        {
-          r0 *= factor;
-        }
-        if (d.ScaleBoth || !major)
-        {
-          r1 *= factor;
-        }
-        double covariance[3];
-        etf_editor::CovarianceFromAxes(d.Start.Major, r0, r1, covariance);
-        set->SetCovariance(i, covariance);
-        break;
-      }
-      case DragMode::Rotate:
-      {
-        const double v[2] = { feature[0] - d.Start.Center[0], feature[1] - d.Start.Center[1] };
-        const double angle = AngleOf(v);
-        set->Rotate(i, WrapDegrees(angle - d.LastAngle));
-        d.LastAngle = angle;
-        break;
-      }
-      case DragMode::Add:
-      {
-        // The drag's offsets are the 1-sigma extents along the feature axes.
-        const double minimum[2] = { 2.0 * d.View.UnitsPerPixel(0), 2.0 * d.View.UnitsPerPixel(1) };
-        const double sx = std::max(std::fabs(feature[0] - d.PressFeature[0]), minimum[0]);
-        const double sy = std::max(std::fabs(feature[1] - d.PressFeature[1]), minimum[1]);
-        const double covariance[3] = { sx * sx, 0.0, sy * sy };
-        set->SetCovariance(i, covariance);
-        break;
-      }
-      default:
-        break;
-    }
+    double feature[2];
+    d.View.ToFeature(scene, feature);
+    // An added ETF is at least two pixels wide on each axis.
+    const double minimumSigma[2] = { 2.0 * d.View.UnitsPerPixel(0), 2.0 * d.View.UnitsPerPixel(1) };
+    d.Drag.Move(d.Set, this->SelectedFunction, feature, minimumSigma);
   }
   std::copy(scene, scene + 2, d.LastScene);
-  std::copy(feature, feature + 2, d.LastFeature);
   this->InvokeEvent(vtkCommand::InteractionEvent);
   return true;
 }
 
 bool vtkETFHistogramEditorItem::MouseButtonReleaseEvent(const vtkContextMouseEvent&)
 {
-  if (this->Impl->Mode == DragMode::None)
+  if (this->Impl->Drag.GetMode() == DragMode::None)
   {
     return false;
   }
@@ -882,7 +793,7 @@ bool vtkETFHistogramEditorItem::MouseButtonReleaseEvent(const vtkContextMouseEve
 void vtkETFHistogramEditorItem::EndDrag()
 {
   Internals& d = *this->Impl;
-  d.Mode = DragMode::None;
+  d.Drag.End();
   if (d.EditOpen)
   {
     d.EditOpen = false;
@@ -915,114 +826,73 @@ bool vtkETFHistogramEditorItem::KeyPressEvent(const vtkContextKeyEvent& key)
   const std::string sym = interactor->GetKeySym();
   const bool ctrl = interactor->GetControlKey() != 0;
   const bool shift = interactor->GetShiftKey() != 0;
+  using Self = vtkETFHistogramEditorItem;
+  // keysyms (X11 names, as VTK's interactors report them) -> operation.
+  struct Shortcut
+  {
+    bool Control;
+    std::vector<std::string> Keys;
+    std::function<void(Self*)> Action;
+  };
+  static const std::vector<Shortcut> shortcuts = {
+    { true, { "z", "Z" }, nullptr }, // undo, with Shift redo: decided below
+    { true, { "y", "Y" }, [](Self* s) { s->Redo(); } },
+    { true, { "s", "S" }, [](Self* s) { s->Save(); } },
+    { true, { "o", "O" }, [](Self* s) { s->Load(); } },
+    { false, { "h", "question" }, [](Self* s) { s->SetHelpVisible(!s->GetHelpVisible()); } },
+    { false, { "t" }, [](Self* s) { s->SetReadoutVisible(!s->GetReadoutVisible()); } },
+    { false, { "d" }, [](Self* s) { s->SubdivideSelectedFunction(); } },
+    { false, { "Delete", "BackSpace", "x" }, [](Self* s) { s->RemoveSelectedFunction(); } },
+    { false, { "a" }, [](Self* s) { s->AddFunctionAtMouse(); } },
+    { false, { "v" }, [](Self* s) { s->ToggleSelectedVisibility(); } },
+    { false, { "l" }, [](Self* s) { s->ToggleSelectedLock(); } },
+    { false, { "C" }, [](Self* s) { s->AssignAutomaticColors(); } },
+    { false, { "c" }, [](Self* s) { s->CycleSelectedColor(); } },
+    { false, { "plus", "equal", "KP_Add" }, [](Self* s) { s->ChangeSelectedOpacity(1); } },
+    { false, { "minus", "KP_Subtract" }, [](Self* s) { s->ChangeSelectedOpacity(-1); } },
+    { false, { "i" }, [](Self* s) { s->InsertComponentByEM(); } },
+    { false, { "g" }, [](Self* s) { s->RefitUnlockedFunctions(); } },
+    { false, { "Tab", "n" }, [](Self* s) { s->SelectNextFunction(); } },
+    { false, { "Escape" }, [](Self* s) { s->SetSelectedFunction(-1); } },
+    { false, { "Home", "0" }, [](Self* s) { s->ResetView(); } },
+  };
+  // Shift + c is "C" on a real keyboard, but a synthesized event may say
+  // "c"; some interactors give only the character for ?, + and -.
   const char code = key.GetKeyCode();
-  if (ctrl)
+  const std::string name = (sym == "c" && shift) ? "C"
+    : code == '?'                                ? "question"
+    : code == '+'                                ? "plus"
+    : code == '-'                                ? "minus"
+                                                 : sym;
+  for (const Shortcut& shortcut : shortcuts)
   {
-    if (sym == "z" || sym == "Z")
+    if (shortcut.Control == ctrl &&
+      std::find(shortcut.Keys.begin(), shortcut.Keys.end(), name) != shortcut.Keys.end())
     {
-      shift ? this->Redo() : this->Undo();
+      if (!shortcut.Action)
+      {
+        shift ? this->Redo() : this->Undo();
+      }
+      else
+      {
+        shortcut.Action(this);
+      }
+      this->RequestRender();
+      return true;
     }
-    else if (sym == "y" || sym == "Y")
-    {
-      this->Redo();
-    }
-    else if (sym == "s" || sym == "S")
-    {
-      this->Save();
-    }
-    else if (sym == "o" || sym == "O")
-    {
-      this->Load();
-    }
-    else
-    {
-      return false;
-    }
-    return true;
   }
-  if (sym == "h" || sym == "question" || code == '?')
-  {
-    this->SetHelpVisible(!this->HelpVisible);
-  }
-  else if (sym == "t")
-  {
-    this->SetReadoutVisible(!this->ReadoutVisible);
-  }
-  else if (sym == "d")
-  {
-    this->SubdivideSelectedFunction();
-  }
-  else if (sym == "Delete" || sym == "BackSpace" || sym == "x")
-  {
-    this->RemoveSelectedFunction();
-  }
-  else if (sym == "a")
-  {
-    double feature[2];
-    this->UpdatePlotRectangle();
-    const double* at = this->Impl->MouseScene;
-    if (at[0] < 0.0)
-    {
-      const double* plot = this->Impl->View.Plot;
-      const double middle[2] = { plot[0] + 0.5 * plot[2], plot[1] + 0.5 * plot[3] };
-      this->Impl->View.ToFeature(middle, feature);
-    }
-    else
-    {
-      this->Impl->View.ToFeature(at, feature);
-    }
-    this->AddFunctionAt(feature[0], feature[1]);
-  }
-  else if (sym == "v")
-  {
-    this->ToggleSelectedVisibility();
-  }
-  else if (sym == "l")
-  {
-    this->ToggleSelectedLock();
-  }
-  else if (sym == "C" || (sym == "c" && shift))
-  {
-    this->AssignAutomaticColors();
-  }
-  else if (sym == "c")
-  {
-    this->CycleSelectedColor();
-  }
-  else if (sym == "plus" || sym == "equal" || sym == "KP_Add" || code == '+')
-  {
-    this->ChangeSelectedOpacity(1);
-  }
-  else if (sym == "minus" || sym == "KP_Subtract" || code == '-')
-  {
-    this->ChangeSelectedOpacity(-1);
-  }
-  else if (sym == "i")
-  {
-    this->InsertComponentByEM();
-  }
-  else if (sym == "g")
-  {
-    this->RefitUnlockedFunctions();
-  }
-  else if (sym == "Tab" || sym == "n")
-  {
-    this->SelectNextFunction();
-  }
-  else if (sym == "Escape")
-  {
-    this->SetSelectedFunction(-1);
-  }
-  else if (sym == "Home" || sym == "0")
-  {
-    this->ResetView();
-  }
-  else
-  {
-    return false;
-  }
-  this->RequestRender();
-  return true;
+  return false;
+}
+
+void vtkETFHistogramEditorItem::AddFunctionAtMouse()
+{
+  this->UpdatePlotRectangle();
+  const double* plot = this->Impl->View.Plot;
+  const double middle[2] = { plot[0] + 0.5 * plot[2], plot[1] + 0.5 * plot[3] };
+  const double* at = this->Impl->MouseScene[0] < 0.0 ? middle : this->Impl->MouseScene;
+  double feature[2];
+  this->Impl->View.ToFeature(at, feature);
+  this->AddFunctionAt(feature[0], feature[1]);
 }
 
 //------------------------------------------------------------------------------

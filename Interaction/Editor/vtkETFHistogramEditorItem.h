@@ -180,6 +180,8 @@ public:
   /** Operations on the set. */
   /** Add an ETF at a feature point (radii: 1/20 of the view); selects and returns it. */
   int AddFunctionAt(double x, double y);
+  /** AddFunctionAt the last mouse position over the item (the plot's centre before any). */
+  void AddFunctionAtMouse();
   /** The paper's automatic colours for every ETF. */
   void AssignAutomaticColors();
   /** One more component by greedy EM around the locked ETFs; false without a filter or on failure. */
