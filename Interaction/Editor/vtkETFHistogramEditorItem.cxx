@@ -89,7 +89,10 @@ vtkETFHistogramEditorItem::vtkETFHistogramEditorItem()
 
 vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
 {
-  this->SetTransferFunction(nullptr);
+  if (this->Impl->Set)
+  {
+    this->Impl->Set->RemoveObserver(this->Impl->SetObserver);
+  }
   this->SetFileName(nullptr);
 }
 
@@ -124,6 +127,11 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     return;
   }
+  if (d.Drag.GetMode() != DragMode::None)
+  {
+    this->EndDrag(); // close the old set's edit before letting it go
+  }
+  this->SetSelectedFunction(-1);
   if (d.Set)
   {
     d.Set->RemoveObserver(d.SetObserver);
@@ -134,7 +142,6 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
     d.SetObserver =
       set->AddObserver(vtkCommand::ModifiedEvent, this, &vtkETFHistogramEditorItem::SetModified);
   }
-  this->SelectedFunction = -1;
   if (!d.Image->GetHistogram())
   {
     d.ViewInitialized = false;
@@ -215,6 +222,11 @@ void vtkETFHistogramEditorItem::SetSelectedFunction(int index)
     this->InvokeEvent(vtkCommand::SelectionChangedEvent, &index);
     this->RequestRender();
   }
+}
+
+bool vtkETFHistogramEditorItem::IsInteracting()
+{
+  return this->Impl->Drag.GetMode() != DragMode::None;
 }
 
 void vtkETFHistogramEditorItem::SelectNextFunction()

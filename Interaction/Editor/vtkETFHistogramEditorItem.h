@@ -113,6 +113,9 @@ public:
   void SelectNextFunction();
   ///@}
 
+  /** True between a drag's StartInteractionEvent and its EndInteractionEvent. */
+  bool IsInteracting();
+
   ///@{
   /** The JSON file of Save and Load (Ctrl+S, Ctrl+O). */
   vtkSetStringMacro(FileName);

@@ -315,6 +315,20 @@ int main(int argc, char* argv[])
     scene.Mouse(vtkCommand::LeftButtonReleaseEvent, at[0], at[1]);
     ETF_CHECK(item->GetSelectedFunction() == h);
     ETF_CHECK(set->GetNumberOfUndoSteps() == steps && set->GetMTime() == time);
+
+    // IsInteracting between press and release; undo is refused meanwhile.
+    scene.Mouse(vtkCommand::LeftButtonPressEvent, at[0], at[1]);
+    scene.Mouse(vtkCommand::MouseMoveEvent, at[0] + 5, at[1]);
+    ETF_CHECK(item->IsInteracting() && !item->Undo());
+    scene.Mouse(vtkCommand::LeftButtonReleaseEvent, at[0] + 5, at[1]);
+    ETF_CHECK(!item->IsInteracting() && set->GetNumberOfUndoSteps() == steps + 1);
+
+    // Another set: the selection goes (and says so).
+    events->Reset();
+    vtkNew<vtkEllipsoidalGaussianTransferFunction> other;
+    item->SetTransferFunction(other);
+    ETF_CHECK(item->GetSelectedFunction() == -1 && events->Selections == 1 && events->LastSelection == -1);
+    item->SetTransferFunction(set);
   }
   return ETF_TEST_RESULT();
 }
