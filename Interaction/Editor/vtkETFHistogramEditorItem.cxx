@@ -162,6 +162,24 @@ void vtkETFHistogramEditorItem::SetHistogram(vtkImageData* histogram)
   {
     return;
   }
+  if (histogram)
+  {
+    int dims[3];
+    double spacing[3];
+    histogram->GetDimensions(dims);
+    histogram->GetSpacing(spacing);
+    vtkDataArray* counts = histogram->GetPointData()->GetScalars();
+    if (!counts || dims[2] != 1 || dims[0] < 1 || dims[1] < 1 || !(spacing[0] > 0.0) ||
+      !(spacing[1] > 0.0) || counts->GetNumberOfTuples() != histogram->GetNumberOfPoints())
+    {
+      vtkErrorMacro("SetHistogram needs a 2D image (n0 x n1 x 1 points, positive spacing) with "
+                    "one count per point in its scalars, as output port 0 of "
+                    "vtkGMMHistogramFilter gives; got "
+        << dims[0] << " x " << dims[1] << " x " << dims[2] << " points"
+        << (counts ? "" : " and no scalars") << ": ignored");
+      return;
+    }
+  }
   this->Impl->Image->SetHistogram(histogram);
   this->Impl->ViewInitialized = false;
   this->Impl->FractionsTime = 0;

@@ -271,11 +271,17 @@ int main(int argc, char* argv[])
     item->SetTransferFunction(scene.Fit->GetTransferFunction());
     ETF_CHECK(!item->RefitUnlockedFunctions());
     item->SetTransferFunction(set);
+    vtkNew<vtkImageData> slab; // two slices, no scalars: not a histogram
+    slab->SetDimensions(4, 4, 2);
+    vtkImageData* histogram = item->GetHistogram();
+    item->SetHistogram(slab);
+    ETF_CHECK(item->GetHistogram() == histogram);
+    scene.View->Render();
     item->SetViewRange(1.0, 0.0, 0.0, 1.0);
     const bool named = messages->GetLast().find("SetViewRange needs finite x0 < x1") != std::string::npos;
-    std::printf("misuse: %d errors caught (5 expected), the last one names SetViewRange: %s\n",
+    std::printf("misuse: %d errors caught (6 expected), the last one names SetViewRange: %s\n",
       messages->GetErrors(), named ? "yes" : "no");
-    ETF_CHECK(messages->GetErrors() == 5 && named);
+    ETF_CHECK(messages->GetErrors() == 6 && named);
     ETF_CHECK(BitwiseEqual(Snapshot(set), before));
   }
   return ETF_TEST_RESULT();
