@@ -143,8 +143,8 @@ check(etfs.GetNumberOfFunctions() == k and editor.GetSelectedFunction() == -1, "
 added = editor.AddFunctionAt(100.0, 50.0)
 check(added == k and etfs.GetCenter(added) == (100.0, 50.0), "AddFunctionAt")
 check(editor.GetReadoutText().startswith("ETF %d" % added), "the readout names the selected ETF")
-# EM on the fitted set (hand-made ETFs carry weight 1, which greedy EM's
-# insertion does not cope with: see Documentation/editor.md).
+# EM on the fitted set (after the hand-made ETFs above greedy EM finds no
+# candidate that raises the likelihood: Documentation/editor.md).
 etfs.DeepCopy(fit.GetTransferFunction())
 k = etfs.GetNumberOfFunctions()
 etfs.SetLocked(0, True)
