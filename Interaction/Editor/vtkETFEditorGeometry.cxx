@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace etf_editor
 {
@@ -161,6 +162,30 @@ void CovarianceFromAxes(const double u[2], double r0, double r1, double covarian
   covariance[0] = a * u[0] * u[0] + b * u[1] * u[1];
   covariance[1] = (a - b) * u[0] * u[1];
   covariance[2] = a * u[1] * u[1] + b * u[0] * u[0];
+}
+
+bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4])
+{
+  if (!set || set->GetNumberOfFunctions() == 0)
+  {
+    return false;
+  }
+  double box[4] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
+    std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest() };
+  for (int i = 0; i < set->GetNumberOfFunctions(); ++i)
+  {
+    double center[2], cov[3];
+    set->GetCenter(i, center);
+    set->GetCovariance(i, cov);
+    const double extent[2] = { 2.0 * std::sqrt(cov[0]), 2.0 * std::sqrt(cov[2]) };
+    for (int a = 0; a < 2; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], center[a] - extent[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], center[a] + extent[a]);
+    }
+  }
+  std::copy(box, box + 4, bounds);
+  return true;
 }
 
 double NiceTickStep(double range, int n)

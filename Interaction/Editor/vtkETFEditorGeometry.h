@@ -80,6 +80,10 @@ Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const doub
 /// along its perpendicular.
 void CovarianceFromAxes(const double u[2], double r0, double r1, double covariance[3]);
 
+/// The box of every ETF's 2-sigma axis-aligned extent (x0, x1, y0, y1);
+/// false (bounds untouched) for an empty set.
+bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4]);
+
 /// "Nice" tick spacing for a range shown on about n ticks (1, 2 or 5 x 10^k).
 double NiceTickStep(double range, int n);
 } // namespace etf_editor

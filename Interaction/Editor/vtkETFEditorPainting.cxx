@@ -1,6 +1,9 @@
 #include "vtkETFEditorPainting.h"
 
 #include "vtkBrush.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkTransform2D.h"
 #include "vtkContext2D.h"
 #include "vtkPen.h"
 #include "vtkTextProperty.h"
@@ -64,6 +67,56 @@ void DrawDashed(vtkContext2D* painter, const std::vector<float>& points, int das
   }
 }
 } // namespace
+
+void DrawBackground(vtkContext2D* painter, const ViewMapping& view, const double sceneSize[2],
+  const double plotColor[3])
+{
+  const double* plot = view.Plot;
+  painter->GetPen()->SetLineType(vtkPen::NO_PEN);
+  painter->GetBrush()->SetColorF(0.14, 0.14, 0.16, 1.0);
+  painter->DrawRect(0.0f, 0.0f, static_cast<float>(sceneSize[0]), static_cast<float>(sceneSize[1]));
+  painter->GetBrush()->SetColorF(plotColor[0], plotColor[1], plotColor[2], 1.0);
+  painter->DrawRect(static_cast<float>(plot[0]), static_cast<float>(plot[1]),
+    static_cast<float>(plot[2]), static_cast<float>(plot[3]));
+  painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
+}
+
+void PushFeatureTransform(vtkContext2D* painter, const ViewMapping& view)
+{
+  vtkNew<vtkTransform2D> toScene;
+  toScene->Translate(view.Plot[0] - view.Range[0] / view.UnitsPerPixel(0),
+    view.Plot[1] - view.Range[2] / view.UnitsPerPixel(1));
+  toScene->Scale(1.0 / view.UnitsPerPixel(0), 1.0 / view.UnitsPerPixel(1));
+  painter->PushMatrix();
+  painter->AppendTransform(toScene);
+}
+
+void DrawFunctions(vtkContext2D* painter, vtkEllipsoidalGaussianTransferFunction* set,
+  const ViewMapping& view, int selected)
+{
+  for (int pass = 0; pass < 2; ++pass) // the selected ETF last, on top
+  {
+    for (int i = 0; i < set->GetNumberOfFunctions(); ++i)
+    {
+      if ((i == selected) != (pass == 1))
+      {
+        continue;
+      }
+      FunctionStyle style;
+      set->GetColor(i, style.Color);
+      style.Visible = set->GetVisibility(i);
+      style.Locked = set->GetLocked(i);
+      style.Selected = i == selected;
+      style.Index = i;
+      const EllipseFrame frame = EllipseFrame::FromSet(set, i);
+      DrawFunction(painter, frame, view, style);
+      if (style.Selected)
+      {
+        DrawHandles(painter, frame, view);
+      }
+    }
+  }
+}
 
 void DrawAxes(vtkContext2D* painter, const ViewMapping& view, const std::string& xLabel,
   const std::string& yLabel)

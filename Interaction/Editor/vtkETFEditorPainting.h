@@ -9,9 +9,22 @@
 #include <string>
 
 class vtkContext2D;
+class vtkEllipsoidalGaussianTransferFunction;
 
 namespace etf_editor
 {
+/// The item's background (sceneSize: width, height) and the plot's (plotColor).
+void DrawBackground(vtkContext2D* painter, const ViewMapping& view, const double sceneSize[2],
+  const double plotColor[3]);
+
+/// PushMatrix, then append the feature -> scene transform of view (the
+/// caller pops it).
+void PushFeatureTransform(vtkContext2D* painter, const ViewMapping& view);
+
+/// Every ETF of set (DrawFunction), the selected one last with its handles.
+void DrawFunctions(vtkContext2D* painter, vtkEllipsoidalGaussianTransferFunction* set,
+  const ViewMapping& view, int selected);
+
 /// Frame, ticks, tick labels and the two axis titles around view.Plot.
 void DrawAxes(vtkContext2D* painter, const ViewMapping& view, const std::string& xLabel,
   const std::string& yLabel);

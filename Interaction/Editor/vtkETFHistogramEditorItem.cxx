@@ -12,7 +12,6 @@
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkGMMHistogramFilter.h"
 
-#include "vtkBrush.h"
 #include "vtkCommand.h"
 #include "vtkContext2D.h"
 #include "vtkContextDevice2D.h"
@@ -23,17 +22,13 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPen.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindowInteractor.h"
-#include "vtkTransform2D.h"
 
 #include <algorithm>
 #include <functional>
 #include <cmath>
 #include <cstdio>
-#include <limits>
-#include <sstream>
 #include <vector>
 
 using etf_editor::DragMode;
@@ -280,22 +275,9 @@ void vtkETFHistogramEditorItem::ResetView()
 {
   Internals& d = *this->Impl;
   double bounds[4] = { 0.0, 1.0, 0.0, 1.0 };
-  if (!d.Image->GetFeatureBounds(bounds) && d.Set && d.Set->GetNumberOfFunctions() > 0)
+  if (!d.Image->GetFeatureBounds(bounds) && d.Set)
   {
-    bounds[0] = bounds[2] = std::numeric_limits<double>::max();
-    bounds[1] = bounds[3] = std::numeric_limits<double>::lowest();
-    for (int i = 0; i < d.Set->GetNumberOfFunctions(); ++i)
-    {
-      double center[2], cov[3];
-      d.Set->GetCenter(i, center);
-      d.Set->GetCovariance(i, cov);
-      const double extent[2] = { 2.0 * std::sqrt(cov[0]), 2.0 * std::sqrt(cov[2]) };
-      for (int a = 0; a < 2; ++a)
-      {
-        bounds[2 * a] = std::min(bounds[2 * a], center[a] - extent[a]);
-        bounds[2 * a + 1] = std::max(bounds[2 * a + 1], center[a] + extent[a]);
-      }
-    }
+    etf_editor::TwoSigmaBounds(d.Set, bounds);
   }
   this->SetViewRange(bounds[0], bounds[1], bounds[2], bounds[3]);
 }
@@ -598,56 +580,19 @@ bool vtkETFHistogramEditorItem::Paint(vtkContext2D* painter)
   this->UpdatePlotRectangle();
   const etf_editor::ViewMapping& view = d.View;
   const double* plot = view.Plot;
-  // Whole-item background, then the plot.
-  const float width = static_cast<float>(plot[0] + plot[2] + this->Margins[2]);
-  const float height = static_cast<float>(plot[1] + plot[3] + this->Margins[3]);
-  painter->GetPen()->SetLineType(vtkPen::NO_PEN);
-  painter->GetBrush()->SetColorF(0.14, 0.14, 0.16, 1.0);
-  painter->DrawRect(0.0f, 0.0f, width, height);
-  painter->GetBrush()->SetColorF(d.Image->GetBackgroundColor()[0], d.Image->GetBackgroundColor()[1],
-    d.Image->GetBackgroundColor()[2], 1.0);
-  painter->DrawRect(static_cast<float>(plot[0]), static_cast<float>(plot[1]),
-    static_cast<float>(plot[2]), static_cast<float>(plot[3]));
-  painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
-
+  const double sceneSize[2] = { plot[0] + plot[2] + this->Margins[2], plot[1] + plot[3] + this->Margins[3] };
+  etf_editor::DrawBackground(painter, view, sceneSize, d.Image->GetBackgroundColor());
   int clip[4] = { static_cast<int>(plot[0]), static_cast<int>(plot[1]), static_cast<int>(plot[2]),
     static_cast<int>(plot[3]) };
   painter->GetDevice()->SetClipping(clip);
   painter->GetDevice()->EnableClipping(true);
-  // The histogram in feature units: push feature -> scene.
-  vtkNew<vtkTransform2D> toScene;
-  toScene->Translate(plot[0] - view.Range[0] / view.UnitsPerPixel(0),
-    plot[1] - view.Range[2] / view.UnitsPerPixel(1));
-  toScene->Scale(1.0 / view.UnitsPerPixel(0), 1.0 / view.UnitsPerPixel(1));
-  painter->PushMatrix();
-  painter->AppendTransform(toScene);
+  // The histogram in feature units, under the feature -> scene transform.
+  etf_editor::PushFeatureTransform(painter, view);
   d.Image->Paint(painter);
   painter->PopMatrix();
-
   if (d.Set)
   {
-    for (int pass = 0; pass < 2; ++pass) // the selected ETF last, on top
-    {
-      for (int i = 0; i < d.Set->GetNumberOfFunctions(); ++i)
-      {
-        if ((i == this->SelectedFunction) != (pass == 1))
-        {
-          continue;
-        }
-        etf_editor::FunctionStyle style;
-        d.Set->GetColor(i, style.Color);
-        style.Visible = d.Set->GetVisibility(i);
-        style.Locked = d.Set->GetLocked(i);
-        style.Selected = i == this->SelectedFunction;
-        style.Index = i;
-        const EllipseFrame frame = EllipseFrame::FromSet(d.Set, i);
-        etf_editor::DrawFunction(painter, frame, view, style);
-        if (style.Selected)
-        {
-          etf_editor::DrawHandles(painter, frame, view);
-        }
-      }
-    }
+    etf_editor::DrawFunctions(painter, d.Set, view, this->SelectedFunction);
   }
   painter->GetDevice()->EnableClipping(false);
 

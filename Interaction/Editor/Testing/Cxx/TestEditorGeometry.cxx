@@ -126,6 +126,18 @@ int main(int, char*[])
   ETF_CHECK_NEAR(cov[1], (25.0 - 4.0) * c * s, 1e-12);
   ETF_CHECK_NEAR(cov[2], 25.0 * s * s + 4.0 * c * c, 1e-12);
 
+  // The 2-sigma box of a set (the view without a histogram).
+  double box[4] = { 0.0, 0.0, 0.0, 0.0 };
+  double sigma[3];
+  set->GetCovariance(0, sigma);
+  ETF_CHECK(TwoSigmaBounds(set, box));
+  ETF_CHECK_NEAR(box[0], center[0] - 2.0 * std::sqrt(sigma[0]), 1e-12);
+  ETF_CHECK_NEAR(box[1], center[0] + 2.0 * std::sqrt(sigma[0]), 1e-12);
+  ETF_CHECK_NEAR(box[2], center[1] - 2.0 * std::sqrt(sigma[2]), 1e-12);
+  ETF_CHECK_NEAR(box[3], center[1] + 2.0 * std::sqrt(sigma[2]), 1e-12);
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> empty;
+  ETF_CHECK(!TwoSigmaBounds(empty, box));
+
   // Ticks: 1, 2 or 5 x 10^k.
   ETF_CHECK_NEAR(NiceTickStep(255.0, 8), 20.0, 1e-12); // 31.9 per tick -> 2 x 10
   ETF_CHECK_NEAR(NiceTickStep(255.0, 4), 50.0, 1e-12); // 63.8 -> 5 x 10
