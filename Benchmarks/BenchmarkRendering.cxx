@@ -33,11 +33,18 @@
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLState.h"
+#include "vtk_glew.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
 
 #include "etfImageComparison.h"
 
@@ -82,6 +89,10 @@ struct Options
   bool FunctionCountOnly = false; // only the k = 3..6 rows (the paper's Table 1)
   bool ManyFunctionsOnly = false; // only the 16 / 32 / 64 visible ETF rows
   bool ShadingOnly = false;       // only the ShadeOn vs ShadeOff rows
+  bool SharpOnly = false;         // only the sharp-ETF error-vs-time rows and thresholds
+  bool ModesOnly = false;         // only the full-Engine frame times per mode (512 x 512)
+  bool ErrorOnly = false;         // only the smooth error-vs-time rows
+  bool Float = true;              // read images back from a float framebuffer
 };
 
 struct Errors
@@ -167,6 +178,19 @@ vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> AutomaticFunctions(
   return functions;
 }
 
+// What the main job (Apps/etf-explore) renders: vtkGMMHistogramFilter with
+// every default (at most 6 components, the likelihood-gain criterion,
+// suggested opacities: background ETFs hidden).
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> DefaultSuggestions(vtkImageData* image)
+{
+  vtkNew<vtkGMMHistogramFilter> filter;
+  filter->SetInputData(image);
+  filter->Update();
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  functions->DeepCopy(filter->GetTransferFunction());
+  return functions;
+}
+
 vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> ToothFunctions()
 {
   auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
@@ -241,6 +265,7 @@ public:
     this->Property->SetScalarOpacityUnitDistance(d.Voxel);
     this->Reference->SetInputData(d.Image);
     this->Mapper->SetInputData(d.Image);
+    this->Mapper->SetTransferFunction(d.Functions);
     this->Stock->SetInputData(d.Image);
     this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Stock->SetAutoAdjustSampleDistances(0);
@@ -272,6 +297,56 @@ public:
     this->Window->Render();
     this->Window->WaitForCompletion();
     return Now() - start;
+  }
+
+  // Float read-back. VTK 9.1's window draws into its render framebuffer,
+  // whose colour attachment is RGBA8, so GetRGBAPixelData returns multiples
+  // of 1/255 whatever its float array. A vtkFramebufferPass with a float
+  // colour texture does not help: the GPU ray caster draws nothing there on
+  // llvmpipe (its depth blit from the pass's framebuffer fails, so every ray
+  // terminates at once). What works: after the window has built its
+  // framebuffers, replace the render framebuffer's colour attachment by an
+  // RGBA32F texture of the window's size. Everything draws into it as usual,
+  // GetRGBAPixelData reads the float values back (glReadPixels of a float
+  // attachment), the window blits it to its 8-bit display buffer, and a
+  // window resize resizes the attachment. Off puts the window's own back.
+  void UseFloatFramebuffer(bool on)
+  {
+    if (on == this->FloatReadback)
+    {
+      return;
+    }
+    this->Window->Render(); // the window's framebuffers exist after a render
+    auto* window = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
+    vtkOpenGLFramebufferObject* framebuffer = window ? window->GetRenderFramebuffer() : nullptr;
+    if (!framebuffer)
+    {
+      std::fprintf(stderr, "float read-back: no OpenGL render framebuffer\n");
+      std::exit(1);
+    }
+    if (!this->ByteColor)
+    {
+      this->ByteColor = framebuffer->GetColorAttachmentAsTextureObject(0);
+    }
+    const int* size = this->Window->GetSize();
+    if (on)
+    {
+      this->FloatColor = vtkSmartPointer<vtkTextureObject>::New();
+      this->FloatColor->SetContext(window);
+      this->FloatColor->SetInternalFormat(GL_RGBA32F);
+      this->FloatColor->SetFormat(GL_RGBA);
+      this->FloatColor->SetDataType(GL_FLOAT);
+      this->FloatColor->Create2D(size[0], size[1], 4, VTK_FLOAT, false);
+    }
+    window->GetState()->PushFramebufferBindings();
+    framebuffer->Bind();
+    framebuffer->AddColorAttachment(0, on ? this->FloatColor.Get() : this->ByteColor.Get());
+    window->GetState()->PopFramebufferBindings();
+    if (!on)
+    {
+      this->ByteColor->Resize(size[0], size[1]);
+    }
+    this->FloatReadback = on;
   }
 
   vtkSmartPointer<vtkFloatArray> Pixels()
@@ -307,6 +382,9 @@ public:
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Stock;
   vtkNew<vtkEllipsoidalGaussianReferenceRenderer> Reference;
   vtkNew<vtkCamera> Home;
+  vtkSmartPointer<vtkTextureObject> FloatColor; // RGBA32F colour of the render framebuffer
+  vtkSmartPointer<vtkTextureObject> ByteColor;  // the window's own RGBA8 colour
+  bool FloatReadback = false;
 };
 
 const char* MethodName(int method)
@@ -319,10 +397,15 @@ const char* MethodName(int method)
       return "Numerical";
     case 2:
       return "PointSampled";
+    case 3:
+      return "Adaptive";
     default:
       return "TF_2D";
   }
 }
+
+// The mapper's modes, then VTK's TF_2D (the same ETFs rasterised).
+const int TF2DMethod = 4;
 
 // Convergence of the reference itself: each setting against the finest.
 void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
@@ -373,80 +456,231 @@ void ReferenceConvergence(Bench& bench, const Dataset& d, std::ofstream& csv)
     steps[finest]);
 }
 
-void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& distances,
-  std::ofstream& csv)
+// Puts method (MethodName) on screen for d at the given sample distance in
+// voxels; TF_2D rasterises the ETFs into a tableSize^2 table. Renders once
+// (shader build, uploads) outside any timing.
+void UseMethod(Bench& bench, const Dataset& d, int method, double distance, int tableSize)
 {
-  bench.Use(d);
-  const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
-  std::vector<vtkSmartPointer<vtkImageData>> references;
-  for (int v : errorViews)
+  const double world = distance * d.Voxel;
+  if (method != TF2DMethod)
   {
-    bench.View(v);
+    bench.Mapper->SetTransferFunction(d.Functions);
+    bench.Mapper->SetIntegrationMode(method);
+    bench.Mapper->SetEmptySpaceSkipping(true);
+    bench.Mapper->SetSampleDistance(world);
+    bench.Volume->SetMapper(bench.Mapper);
+    bench.Volume->SetProperty(bench.Property);
+    bench.ShowStock(false);
+  }
+  else
+  {
+    vtkNew<vtkVolumeProperty> tf2d;
+    tf2d->DeepCopy(bench.Property);
+    tf2d->SetTransferFunction2D(RasteriseTransfer2D(d.Functions, d.Image, world, d.Voxel, tableSize));
+    tf2d->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    bench.Stock->SetSampleDistance(world);
+    // A volume of its own: our mapper's shader replacements live on the
+    // vtkVolume's shader property and would be picked up by the stock mapper.
+    bench.StockVolume->SetMapper(bench.Stock);
+    bench.StockVolume->SetProperty(tf2d);
+    bench.ShowStock(true);
+  }
+  bench.View(0);
+  bench.Window->Render();
+}
+
+// References for the two error views of d.
+std::vector<vtkSmartPointer<vtkImageData>> ErrorReferences(
+  Bench& bench, const Dataset& d, const int errorViews[2])
+{
+  std::vector<vtkSmartPointer<vtkImageData>> references;
+  for (int k = 0; k < 2; ++k)
+  {
+    bench.View(errorViews[k]);
     bench.Window->Render();
     references.push_back(bench.ReferenceImage(d.Functions));
   }
-  std::printf("\n%s: error vs the reference and median frame time over %d views (%d x %d)\n",
-    d.Name.c_str(), bench.Opt.Views, bench.Opt.ImageSize, bench.Opt.ImageSize);
+  return references;
+}
+
+// Median frame time over the orbit and the mean RMSE / worst maximum at the
+// two error views, for whatever is on screen.
+void TimeAndError(Bench& bench, const int errorViews[2],
+  const std::vector<vtkSmartPointer<vtkImageData>>& references, double& frame, Errors& error)
+{
+  std::vector<double> times;
+  Errors worst;
+  double rmseSum = 0.0;
+  for (int v = 0; v < bench.Opt.Views; ++v)
+  {
+    bench.View(v);
+    times.push_back(bench.TimedRender());
+    for (int k = 0; k < 2; ++k)
+    {
+      if (v == errorViews[k])
+      {
+        const Errors e = Compare(bench.Pixels(), references[k]);
+        rmseSum += e.Rmse;
+        worst.Maximum = std::max(worst.Maximum, e.Maximum);
+      }
+    }
+  }
+  frame = Median(times);
+  error.Rmse = rmseSum / 2.0;
+  error.Maximum = worst.Maximum;
+}
+
+// Error against the reference and frame time for every mapper mode and
+// TF_2D over the sample distances.
+void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& distances,
+  std::ofstream& csv, int tableSize = 256)
+{
+  bench.Use(d);
+  const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
+  const auto references = ErrorReferences(bench, d, errorViews);
+  std::printf("\n%s: error vs the reference (%s read-back) and median frame time over %d views "
+              "(%d x %d)\n",
+    d.Name.c_str(), bench.FloatReadback ? "float" : "8-bit", bench.Opt.Views, bench.Opt.ImageSize,
+    bench.Opt.ImageSize);
   std::printf("  %-13s %-8s %-10s %-10s %-10s\n", "method", "dist", "frame s", "RMSE", "max");
-  for (int method = 0; method < 4; ++method)
+  for (int method = 0; method <= TF2DMethod; ++method)
   {
     for (double distance : distances)
     {
-      const double world = distance * d.Voxel;
-      if (method < 3)
+      UseMethod(bench, d, method, distance, tableSize);
+      double frame = 0.0;
+      Errors e;
+      TimeAndError(bench, errorViews, references, frame, e);
+      std::printf("  %-13s %-8.3g %-10.4f %-10.6f %-10.5f\n", MethodName(method), distance, frame,
+        e.Rmse, e.Maximum);
+      if (distance == 0.5)
       {
-        bench.Mapper->SetTransferFunction(d.Functions);
-        bench.Mapper->SetIntegrationMode(method);
-        bench.Mapper->SetEmptySpaceSkipping(true);
-        bench.Mapper->SetSampleDistance(world);
-        bench.Volume->SetMapper(bench.Mapper);
-        bench.Volume->SetProperty(bench.Property);
-      }
-      else
-      {
-        vtkNew<vtkVolumeProperty> tf2d;
-        tf2d->DeepCopy(bench.Property);
-        tf2d->SetTransferFunction2D(RasteriseTransfer2D(
-          d.Functions, d.Image, world, d.Voxel, 256));
-        tf2d->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-        bench.Stock->SetSampleDistance(world);
-        // A volume of its own: our mapper's shader replacements live on the
-        // vtkVolume's shader property and would be picked up by the stock mapper.
-        bench.StockVolume->SetMapper(bench.Stock);
-        bench.StockVolume->SetProperty(tf2d);
-        bench.ShowStock(true);
+        // One picture per method (view 0), to look at.
         bench.View(0);
-        bench.Window->Render(); // upload before timing
+        bench.Window->Render();
+        vtkNew<vtkWindowToImageFilter> grab;
+        grab->SetInput(bench.Window);
+        grab->ShouldRerenderOff();
+        vtkNew<vtkPNGWriter> png;
+        png->SetInputConnection(grab->GetOutputPort());
+        png->SetFileName((bench.Opt.OutputDirectory + "/" + d.Name + "_" + MethodName(method) +
+          "_0.5.png").c_str());
+        png->Write();
       }
-      bench.View(0);
-      bench.Window->Render(); // shader build / upload outside the timing
-      std::vector<double> times;
-      Errors worst;
-      double rmseSum = 0.0;
-      for (int v = 0; v < bench.Opt.Views; ++v)
-      {
-        bench.View(v);
-        times.push_back(bench.TimedRender());
-        for (int k = 0; k < 2; ++k)
-        {
-          if (v == errorViews[k])
-          {
-            const Errors e = Compare(bench.Pixels(), references[k]);
-            rmseSum += e.Rmse;
-            worst.Maximum = std::max(worst.Maximum, e.Maximum);
-          }
-        }
-      }
-      const double rmse = rmseSum / 2.0;
-      const double frame = Median(times);
-      std::printf("  %-13s %-8.3g %-10.4f %-10.5f %-10.5f\n", MethodName(method), distance, frame,
-        rmse, worst.Maximum);
-      csv << d.Name << "," << MethodName(method) << "," << distance << "," << frame << "," << rmse
-          << "," << worst.Maximum << "\n";
+      csv << d.Name << "," << MethodName(method) << "," << distance << "," << frame << "," << e.Rmse
+          << "," << e.Maximum << "\n";
       csv.flush();
     }
   }
   bench.ShowStock(false);
+}
+
+// ADAPTIVE's threshold (whitened segment length from which the closed form is
+// used): error and frame time per threshold, next to ANALYTIC (the closed
+// form everywhere) and POINT_SAMPLED.
+void AdaptiveThresholds(Bench& bench, const Dataset& d, const std::vector<double>& distances,
+  const std::vector<double>& thresholds, std::ofstream& csv)
+{
+  bench.Use(d);
+  const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
+  const auto references = ErrorReferences(bench, d, errorViews);
+  std::printf("\n%s: ADAPTIVE threshold (whitened length) vs error and frame time\n",
+    d.Name.c_str());
+  std::printf("  %-8s %-10s %-10s %-10s %-10s\n", "dist", "threshold", "frame s", "RMSE", "max");
+  for (double distance : distances)
+  {
+    for (double threshold : thresholds)
+    {
+      bench.Mapper->SetAdaptiveThreshold(threshold);
+      UseMethod(bench, d, vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE, distance, 256);
+      double frame = 0.0;
+      Errors e;
+      TimeAndError(bench, errorViews, references, frame, e);
+      std::printf("  %-8.3g %-10.3g %-10.4f %-10.6f %-10.5f\n", distance, threshold, frame, e.Rmse,
+        e.Maximum);
+      csv << d.Name << "," << distance << "," << threshold << "," << frame << "," << e.Rmse << ","
+          << e.Maximum << "\n";
+      csv.flush();
+    }
+  }
+  bench.Mapper->SetAdaptiveThreshold(1.0);
+}
+
+// The sharp scene: every visible ETF of d replaced by one at the same centre,
+// 1 histogram bin (range / 256) in standard deviation along the value axis
+// (2 bins across at +-1 sigma, as a user gets after scaling an ETF down onto a
+// thin boundary) and its own extent along the gradient axis, peak opacity 0.95.
+Dataset SharpScene(const Dataset& d)
+{
+  Dataset sharp = d;
+  sharp.Name = d.Name + "-sharp";
+  double range[2];
+  d.Image->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double bin = (range[1] - range[0]) / 256.0;
+  sharp.Functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  for (int j = 0; j < d.Functions->GetNumberOfFunctions(); ++j)
+  {
+    if (!d.Functions->GetVisibility(j) || !(d.Functions->GetPeakOpacity(j) > 0.0))
+    {
+      continue;
+    }
+    double centre[2], covariance[3], color[3];
+    d.Functions->GetCenter(j, centre);
+    d.Functions->GetCovariance(j, covariance);
+    d.Functions->GetColor(j, color);
+    const double gradientRadius = std::sqrt(covariance[2]);
+    // Major axis along the gradient axis (90 degrees), minor 1 bin of value.
+    sharp.Functions->AddFunctionFromRadii(
+      centre, std::max(gradientRadius, 1.5 * bin), bin, 90.0, 0.95, color);
+  }
+  return sharp;
+}
+
+void MedianOrbitTimes(Bench& bench, double& wall, double& cpu);
+
+// Frame time of every mode and TF_2D on one dataset at one image size (the
+// issue's Must-show row: full Engine, 512 x 512, default visible ETFs), at
+// sample distances 0.5 and 1 voxel: three rounds that alternate the methods,
+// median wall and CPU time per frame over the orbit, the median of the rounds.
+void FrameTimesPerMethod(Bench& bench, const Dataset& d, int imageSize, std::ofstream& csv)
+{
+  bench.Window->SetSize(imageSize, imageSize);
+  bench.Use(d);
+  const int rounds = 3;
+  std::printf("\n%s, %d x %d: frame time per method (%d alternating rounds, median over %d "
+              "views)\n",
+    d.Name.c_str(), imageSize, imageSize, rounds, bench.Opt.Views);
+  std::printf("  %-13s %-6s %-10s %-10s %-9s\n", "method", "dist", "wall s", "CPU s", "vs TF_2D");
+  const int methods[] = { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC,
+    vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED,
+    vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE, TF2DMethod };
+  for (double distance : { 0.5, 1.0 })
+  {
+    std::vector<std::vector<double>> walls(TF2DMethod + 1), cpus(TF2DMethod + 1);
+    for (int r = 0; r < rounds; ++r)
+    {
+      for (int method : methods)
+      {
+        UseMethod(bench, d, method, distance, 256);
+        double wall = 0.0, cpu = 0.0;
+        MedianOrbitTimes(bench, wall, cpu);
+        walls[method].push_back(wall);
+        cpus[method].push_back(cpu);
+      }
+    }
+    const double tf2d = Median(walls[TF2DMethod]);
+    for (int method : methods)
+    {
+      const double wall = Median(walls[method]), cpu = Median(cpus[method]);
+      std::printf("  %-13s %-6.3g %-10.4f %-10.4f %-9.3f\n", MethodName(method), distance, wall,
+        cpu, tf2d > 0 ? wall / tf2d : 0.0);
+      csv << d.Name << "," << imageSize << "," << MethodName(method) << "," << distance << ","
+          << wall << "," << cpu << "," << (tf2d > 0 ? wall / tf2d : 0.0) << "\n";
+      csv.flush();
+    }
+  }
+  bench.ShowStock(false);
+  bench.Window->SetSize(bench.Opt.ImageSize, bench.Opt.ImageSize);
 }
 
 double MedianOrbit(Bench& bench)
@@ -783,6 +1017,22 @@ int main(int argc, char* argv[])
     {
       options.ShadingOnly = true;
     }
+    else if (arg == "--sharp-only")
+    {
+      options.SharpOnly = true;
+    }
+    else if (arg == "--modes-only")
+    {
+      options.ModesOnly = true;
+    }
+    else if (arg == "--error-only")
+    {
+      options.ErrorOnly = true;
+    }
+    else if (arg == "--8bit")
+    {
+      options.Float = false;
+    }
     else if (arg == "--quick")
     {
       options.Quick = true;
@@ -799,7 +1049,10 @@ int main(int argc, char* argv[])
     Dataset tooth{ "tooth", Load(options.DataDirectory + "/tooth_ct.nhdr", 2), ToothFunctions(), 2.0 };
     datasets.push_back(tooth);
   }
-  for (const Dataset& d : datasets)
+  std::vector<Dataset> sharp = { SharpScene(datasets[0]), SharpScene(datasets[1]) };
+  std::vector<Dataset> listed = datasets;
+  listed.insert(listed.end(), sharp.begin(), sharp.end());
+  for (const Dataset& d : listed)
   {
     int dims[3];
     d.Image->GetDimensions(dims);
@@ -817,6 +1070,7 @@ int main(int argc, char* argv[])
   }
 
   Bench bench(options);
+  bench.UseFloatFramebuffer(options.Float);
   const std::string out = options.OutputDirectory + "/";
   const std::string skippingHeader = "dataset,skipping_off_s,skipping_on_s,max_abs_difference\n";
   if (options.SkippingOnly)
@@ -855,19 +1109,71 @@ int main(int argc, char* argv[])
     ManyFunctions(bench, many);
     return 0;
   }
+  const std::vector<double> distances = options.Quick ? std::vector<double>{ 0.25, 0.5, 1.0, 2.0 }
+                                                      : std::vector<double>{ 0.125, 0.25, 0.5, 1.0, 2.0 };
+  const std::string errorHeader = "dataset,method,sample_distance_voxels,median_frame_s,rmse,max_error\n";
+  const std::string thresholdHeader =
+    "dataset,sample_distance_voxels,adaptive_threshold,median_frame_s,rmse,max_error\n";
+  auto sharpRows = [&]() {
+    // Sharp ETFs (1 bin standard deviation along the value axis); TF_2D gets
+    // a 1024^2 table so that its table can resolve them at all.
+    std::ofstream sharpErrors(out + "rendering_error_time_sharp.csv");
+    sharpErrors << errorHeader;
+    for (const Dataset& d : sharp)
+    {
+      ErrorVersusTime(bench, d, distances, sharpErrors, 1024);
+    }
+    std::ofstream thresholds(out + "rendering_adaptive_threshold.csv");
+    thresholds << thresholdHeader;
+    for (const Dataset& d : { sharp[0], datasets[0] })
+    {
+      AdaptiveThresholds(bench, d, { 0.5, 2.0 }, { 0.5, 1.0, 1.5, 2.0, 3.0, 8.0 }, thresholds);
+    }
+  };
+  auto modeRows = [&]() {
+    // The full-resolution Engine with the main job's default suggestions,
+    // drawn into the window's own framebuffer, as an application does.
+    Dataset engineFull{ "engine-full-default", Load(options.DataDirectory + "/engine_ct.nhdr", 1),
+      nullptr, 1.0 };
+    engineFull.Functions = DefaultSuggestions(engineFull.Image);
+    std::ofstream modes(out + "rendering_modes.csv");
+    modes << "dataset,image_size,method,sample_distance_voxels,wall_s,cpu_s,wall_vs_tf2d\n";
+    bench.UseFloatFramebuffer(false);
+    FrameTimesPerMethod(bench, engineFull, 512, modes);
+    bench.UseFloatFramebuffer(options.Float);
+  };
+  auto smoothErrorRows = [&]() {
+    std::ofstream errors(out + "rendering_error_time.csv");
+    errors << errorHeader;
+    // Engine and tooth both shrunk by 2 (128 x 128 x 64, 51 x 47 x 80).
+    for (const Dataset& d : datasets)
+    {
+      ErrorVersusTime(bench, d, distances, errors);
+    }
+  };
+  if (options.SharpOnly || options.ModesOnly || options.ErrorOnly)
+  {
+    if (options.ErrorOnly)
+    {
+      smoothErrorRows();
+    }
+    if (options.SharpOnly)
+    {
+      sharpRows();
+    }
+    if (options.ModesOnly)
+    {
+      modeRows();
+    }
+    return 0;
+  }
   std::ofstream convergence(out + "rendering_convergence.csv");
   convergence << "dataset,max_step_voxels,tolerance,rmse_vs_finest,max_vs_finest,max_vs_half_step,time_s\n";
   ReferenceConvergence(bench, datasets[1], convergence);
 
-  std::ofstream errors(out + "rendering_error_time.csv");
-  errors << "dataset,method,sample_distance_voxels,median_frame_s,rmse,max_error\n";
-  const std::vector<double> distances = options.Quick ? std::vector<double>{ 0.25, 0.5, 1.0, 2.0 }
-                                                      : std::vector<double>{ 0.125, 0.25, 0.5, 1.0, 2.0 };
-  // Engine and tooth both shrunk by 2 (128 x 128 x 64, 51 x 47 x 80).
-  for (const Dataset& d : datasets)
-  {
-    ErrorVersusTime(bench, d, distances, errors);
-  }
+  smoothErrorRows();
+  sharpRows();
+  modeRows();
 
   std::ofstream counts(out + "rendering_k.csv");
   counts << countsHeader;

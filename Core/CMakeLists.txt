@@ -2,6 +2,7 @@
 # Exported as vtketf::Core; its headers are installed beside the VTK modules'
 # (the VTK classes' private parts include them).
 set(core_sources
+  AdaptiveSegmentIntegral.cxx
   BoxBound.cxx
   EllipseAlgebra.cxx
   ExpectationMaximization.cxx
@@ -13,6 +14,7 @@ set(core_sources
   ReferenceIntegrator.cxx
   SegmentIntegral.cxx)
 set(core_headers
+  AdaptiveSegmentIntegral.h
   BoxBound.h
   EllipseAlgebra.h
   ExpectationMaximization.h

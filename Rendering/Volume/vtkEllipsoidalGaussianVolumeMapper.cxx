@@ -159,10 +159,11 @@ vtkMTimeType vtkEllipsoidalGaussianVolumeMapper::GetMTime()
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode(int mode)
 {
-  if (mode < ANALYTIC || mode > POINT_SAMPLED)
+  if (mode < ANALYTIC || mode > ADAPTIVE)
   {
-    vtkErrorMacro(<< "SetIntegrationMode(" << mode << "): not ANALYTIC (0), NUMERICAL (1) or "
-                  << "POINT_SAMPLED (2); the mode stays " << this->GetIntegrationModeAsString());
+    vtkErrorMacro(<< "SetIntegrationMode(" << mode << "): not ANALYTIC (0), NUMERICAL (1), "
+                  << "POINT_SAMPLED (2) or ADAPTIVE (3); the mode stays "
+                  << this->GetIntegrationModeAsString());
     return;
   }
   if (this->IntegrationMode != mode)
@@ -181,8 +182,28 @@ const char* vtkEllipsoidalGaussianVolumeMapper::GetIntegrationModeAsString()
       return "Analytic";
     case NUMERICAL:
       return "Numerical";
+    case ADAPTIVE:
+      return "Adaptive";
     default:
       return "PointSampled";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::SetAdaptiveThreshold(double length)
+{
+  // Below 0.25 the branch-free closed form loses more than 5e-7 to the erfc
+  // difference's cancellation (it has no Gauss-Legendre branch).
+  if (!(length >= 0.25 && length <= 64.0))
+  {
+    vtkErrorMacro(<< "SetAdaptiveThreshold(" << length << "): outside [0.25, 64]; it stays "
+                  << this->AdaptiveThreshold);
+    return;
+  }
+  if (this->AdaptiveThreshold != length)
+  {
+    this->AdaptiveThreshold = length;
+    this->Modified(); // a compile-time constant of the shader
   }
 }
 
@@ -343,6 +364,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   // Shader replacements of this volume, on every render.
   vtkEllipsoidalGaussianVolumeShader::Configuration configuration;
   configuration.IntegrationMode = this->IntegrationMode;
+  // Only the ADAPTIVE shader depends on it: other modes do not rebuild.
+  configuration.AdaptiveLength =
+    this->IntegrationMode == ADAPTIVE ? this->AdaptiveThreshold : configuration.AdaptiveLength;
   configuration.TwoFields = twoFields;
   configuration.Components[0] = components[0];
   configuration.Components[1] = components[1];
@@ -513,6 +537,7 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   Internals& impl = *this->Impl;
   os << indent << "TransferFunction: " << impl.TransferFunction.GetPointer() << "\n";
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
+  os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "Shaded (last render): " << (impl.Shade ? "yes" : "no") << ", "
      << this->GetNumberOfShadingLights() << " light(s)\n";

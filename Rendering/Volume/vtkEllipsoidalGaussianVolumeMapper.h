@@ -129,7 +129,8 @@ public:
   {
     ANALYTIC = 0,
     NUMERICAL = 1,
-    POINT_SAMPLED = 2
+    POINT_SAMPLED = 2,
+    ADAPTIVE = 3
   };
 
   /**
@@ -145,11 +146,17 @@ public:
    * How a ray segment is integrated. ANALYTIC (initial value): exact segment
    * integral with erf (Numerical Recipes' erfc, float); NUMERICAL: the same
    * segment formula with erf from a 1024-entry table over [-4, 4] (linear
-   * interpolation); POINT_SAMPLED: the ETF sum at each sample. A change
-   * rebuilds the shader once; another value is an error and changes nothing.
+   * interpolation); POINT_SAMPLED: the ETF sum at each sample; ADAPTIVE: per
+   * ETF and segment, the exact integral where the ETF is narrow against the
+   * feature change across the segment (whitened length at least
+   * GetAdaptiveThreshold()), else one evaluation at the segment's midpoint
+   * (within L^2 exp(-C/2) / 24 of the exact unit integral, L the whitened
+   * length, C the squared distance of the segment's line from the ETF's
+   * centre in whitened units). A change rebuilds the shader once; another
+   * value is an error and changes nothing.
    */
   virtual void SetIntegrationMode(int mode);
-  /** The integration mode: ANALYTIC, NUMERICAL or POINT_SAMPLED. */
+  /** The integration mode: ANALYTIC, NUMERICAL, POINT_SAMPLED or ADAPTIVE. */
   vtkGetMacro(IntegrationMode, int);
   /** Integrate each segment exactly (erf). */
   void SetIntegrationModeToAnalytic() { this->SetIntegrationMode(ANALYTIC); }
@@ -157,8 +164,21 @@ public:
   void SetIntegrationModeToNumerical() { this->SetIntegrationMode(NUMERICAL); }
   /** Sample the ETFs at each ray sample (post-classification). */
   void SetIntegrationModeToPointSampled() { this->SetIntegrationMode(POINT_SAMPLED); }
-  /** "Analytic", "Numerical" or "PointSampled". */
+  /** Exact integral for segments long against the ETF, midpoint for the rest. */
+  void SetIntegrationModeToAdaptive() { this->SetIntegrationMode(ADAPTIVE); }
+  /** "Analytic", "Numerical", "PointSampled" or "Adaptive". */
   const char* GetIntegrationModeAsString();
+
+  /**
+   * ADAPTIVE: the whitened segment length from which a segment is integrated
+   * exactly; shorter ones are evaluated at their midpoint. Initial value 1
+   * (Documentation/renderer.md: the measurements behind it). A value outside
+   * [0.25, 64] is an error and changes nothing; a change rebuilds the shader
+   * once (a compile-time constant).
+   */
+  virtual void SetAdaptiveThreshold(double length);
+  /** The ADAPTIVE mode's whitened segment length threshold. */
+  vtkGetMacro(AdaptiveThreshold, double);
 
   /**
    * Empty-space skipping over blocks of voxels whose feature bounding box no
@@ -242,6 +262,7 @@ protected:
 
   int IntegrationMode = ANALYTIC;
   bool EmptySpaceSkipping = true;
+  double AdaptiveThreshold = 1.0;
   int NumberOfShaderBuilds = 0;
   int NumberOfVolumeUploads = 0;
   int NumberOfBlockUpdates = 0;

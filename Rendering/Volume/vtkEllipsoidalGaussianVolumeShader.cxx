@@ -11,6 +11,7 @@
 #include "etfTerminationDec.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace
@@ -50,7 +51,9 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
                << "#define ETF_ERF_TABLE_SIZE " << c.ErfTableSize << "\n"
                << "#define ETF_ERF_TABLE_RANGE " << c.ErfTableRange << "\n"
                << "#define ETF_COMPONENT_0 " << c.Components[0] << "\n"
-               << "#define ETF_COMPONENT_1 " << c.Components[1] << "\n";
+               << "#define ETF_COMPONENT_1 " << c.Components[1] << "\n"
+               << "#define ETF_ADAPTIVE_LENGTH " << std::setprecision(9) << std::showpoint
+               << c.AdaptiveLength << "\n";
   if (c.TwoFields)
   {
     declarations << "#define ETF_TWO_FIELDS\n";

@@ -54,6 +54,7 @@ public:
     int MaximumFunctions = 64;
     int ErfTableSize = 1024;
     double ErfTableRange = 4.0;
+    double AdaptiveLength = 1.0; // ADAPTIVE: closed form from this whitened segment length
 
     bool operator==(const Configuration& o) const
     {
@@ -61,7 +62,8 @@ public:
         this->Components[0] == o.Components[0] && this->Components[1] == o.Components[1] &&
         this->Skipping == o.Skipping && this->Shade == o.Shade && this->Lights == o.Lights &&
         this->MaximumLights == o.MaximumLights && this->MaximumFunctions == o.MaximumFunctions &&
-        this->ErfTableSize == o.ErfTableSize && this->ErfTableRange == o.ErfTableRange;
+        this->ErfTableSize == o.ErfTableSize && this->ErfTableRange == o.ErfTableRange &&
+        this->AdaptiveLength == o.AdaptiveLength;
     }
   };
 

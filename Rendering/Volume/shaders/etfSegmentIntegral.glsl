@@ -112,6 +112,47 @@ float etf_unitSegmentIntegralAnalytic(float a0, float a1, float b0, float b1)
   return max(result, ETF_F(0.0));
 }
 
+// ADAPTIVE mode, long segments (whitened length L >= the adaptive threshold,
+// at least 0.25): the closed form of etf_unitSegmentIntegralAnalytic without
+// its Gauss-Legendre branch and with its three cases folded into selects, so
+// that a SIMD rasteriser (llvmpipe runs every if-body masked) pays three exps,
+// not the cases' sum. With E(x, e) = exp(x^2) erfc(x) exp(e), Ea = E(|u0|,
+// -|a|^2/2), Eb = E(|u1|, -|b|^2/2) and G = exp(-C/2), the integral is
+// sqrt(pi/2)/L times Ea - Eb (u0 >= 0), Eb - Ea (u1 <= 0), 2G - Ea - Eb
+// (u0 < 0 < u1). The erfc difference loses about 1.2e-7 / L absolute to
+// cancellation, 5e-7 at L = 0.25.
+float etf_unitSegmentIntegralLong(float a0, float a1, float b0, float b1)
+{
+  float d0 = b0 - a0;
+  float d1 = b1 - a1;
+  float len2 = d0 * d0 + d1 * d1;
+  float len = sqrt(len2);
+  float u0 = (a0 * d0 + a1 * d1) / (len * ETF_F(1.41421356237));
+  float u1 = (b0 * d0 + b1 * d1) / (len * ETF_F(1.41421356237));
+  float ea = etf_scaledErfcTimesExp(abs(u0), ETF_F(-0.5) * (a0 * a0 + a1 * a1));
+  float eb = etf_scaledErfcTimesExp(abs(u1), ETF_F(-0.5) * (b0 * b0 + b1 * b1));
+  float cross = a0 * d1 - a1 * d0;
+  float g = exp(ETF_F(-0.5) * cross * cross / len2);
+  float signA = u0 >= ETF_F(0.0) ? ETF_F(1.0) : ETF_F(-1.0);
+  float signB = u1 > ETF_F(0.0) ? ETF_F(-1.0) : ETF_F(1.0);
+  float straddle = (u0 < ETF_F(0.0) && u1 > ETF_F(0.0)) ? ETF_F(2.0) : ETF_F(0.0);
+  float result = ETF_F(1.25331413732) / len * (signA * ea + signB * eb + straddle * g);
+  return max(result, ETF_F(0.0));
+}
+
+// ADAPTIVE mode, short segments: one evaluation at the midpoint of the
+// whitened segment (the features are linear along it). The integrand along
+// the segment is exp(-C/2) exp(-L^2 (s - s0)^2 / 2) (C the squared distance
+// from the origin to the segment's line), whose second derivative is at most
+// L^2 exp(-C/2): the midpoint rule is within L^2 exp(-C/2) / 24 of the exact
+// integral (Core/AdaptiveSegmentIntegral.h, tested against double).
+float etf_unitSegmentIntegralMidpoint(float a0, float a1, float b0, float b1)
+{
+  float m0 = ETF_F(0.5) * (a0 + b0);
+  float m1 = ETF_F(0.5) * (a1 + b1);
+  return exp(ETF_F(-0.5) * (m0 * m0 + m1 * m1));
+}
+
 // The squared distance from the origin to the segment [a, b]: a lower bound of
 // every |z|^2 on the segment, used to cull ETFs that cannot contribute.
 float etf_closestApproachSquared(float a0, float a1, float b0, float b1)

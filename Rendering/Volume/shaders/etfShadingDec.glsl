@@ -1,6 +1,7 @@
 // Classification and compositing with ellipsoidal Gaussian transfer functions.
 // Prepended by the mapper: ETF_MODE (0 analytic, 1 numerical table, 2 point
-// sampled), ETF_TWO_FIELDS (features = two components instead of value and
+// sampled, 3 adaptive: closed form for segments of whitened length at least
+// ETF_ADAPTIVE_LENGTH, midpoint evaluation below), ETF_TWO_FIELDS (features = two components instead of value and
 // gradient magnitude), ETF_SHADE (gradient shading of the colour: the
 // functions of etfLighting.glsl), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the
 // texture components of the two axes), ETF_SKIPPING (empty-space skipping over a block
@@ -235,6 +236,28 @@ void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient)
     }
     vec2 za = etf_whiten(j, f);
     vec2 zb = etf_whiten(j, b);
+#if ETF_MODE == 3
+    // ADAPTIVE: the closed form only where the ETF is narrow against the
+    // feature change across the segment (whitened length L at least
+    // ETF_ADAPTIVE_LENGTH) and the segment comes near enough to the ETF's
+    // centre to matter (the culling test below, with the lower bound
+    // (|m| - L/2)^2 of |z|^2 on the segment, m its midpoint: no division);
+    // else one evaluation at the midpoint, within L^2 exp(-C/2) / 24 of the
+    // closed form. The closed form sits in a loop run at most once: llvmpipe
+    // skips a loop no SIMD lane enters, where it would run an if-body masked.
+    vec2 dz = zb - za;
+    float len2 = dot(dz, dz);
+    vec2 zm = 0.5 * (za + zb);
+    float unitIntegral = exp(-0.5 * dot(zm, zm)); // etf_unitSegmentIntegralMidpoint
+    float etf_nearest = max(length(zm) - 0.5 * sqrt(len2), 0.0);
+    bool etf_closedForm = len2 >= ETF_ADAPTIVE_LENGTH * ETF_ADAPTIVE_LENGTH &&
+      0.5 * etf_nearest * etf_nearest <= etf_functions[3 * j].w + etf_logSegmentLength + 16.6355;
+    while (etf_closedForm)
+    {
+      unitIntegral = etf_unitSegmentIntegralLong(za.x, za.y, zb.x, zb.y);
+      etf_closedForm = false;
+    }
+#else
     float closest = etf_closestApproachSquared(za.x, za.y, zb.x, zb.y);
     if (0.5 * closest > etf_functions[3 * j].w + etf_logSegmentLength + 16.6355)
     {
@@ -244,6 +267,7 @@ void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient)
     float unitIntegral = etf_unitSegmentIntegralTable(za, zb);
 #else
     float unitIntegral = etf_unitSegmentIntegralAnalytic(za.x, za.y, zb.x, zb.y);
+#endif
 #endif
     float r = etf_functions[3 * j].z * etf_segmentLength * unitIntegral;
     depth += r;

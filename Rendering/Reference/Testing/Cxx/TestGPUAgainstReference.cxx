@@ -222,6 +222,7 @@ int main(int argc, char* argv[])
     { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, "analytic", 0.0019, 0.034 },
     { vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, "numerical", 0.0019, 0.034 },
     { vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED, "point sampled", 0.0023, 0.077 },
+    { vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE, "adaptive", 0.0019, 0.034 },
   };
   for (const Bound& b : bounds)
   {

@@ -27,7 +27,8 @@ using etf_test::Scene;
 
 const char* ModeName(int mode)
 {
-  return mode == 0 ? "analytic" : (mode == 1 ? "numerical" : "point-sampled");
+  const char* names[] = { "analytic", "numerical", "point-sampled", "adaptive" };
+  return mode >= 0 && mode < 4 ? names[mode] : "?";
 }
 
 // A uniform volume of value 200 (gradient 0): along a ray of length L the
@@ -45,7 +46,7 @@ void TestUniformSlab()
   // and end at the last sample, point samples weigh D each: the integrated
   // length is between L - D and L, L = 31, in every mode.
   const double g = std::exp(-0.5);
-  for (int mode = 0; mode < 3; ++mode)
+  for (int mode = 0; mode < 4; ++mode)
   {
     const double lengthHigh = 31.0;
     const double lengthLow = 31.0 - 0.5;
@@ -172,6 +173,47 @@ void TestAnalyticVersusPointSampled()
     ea, ep, en);
   ETF_CHECK(ea < ep);
   ETF_CHECK(en < 0.006);
+
+  // ADAPTIVE. At step 2 the narrow ETF's whitened segments are ~18 long
+  // where the ramp is crossed; shorter ones (rays grazing the shell) are
+  // evaluated at their midpoint. With the default threshold (1) the image is
+  // ANALYTIC's to one 8-bit level (measured: 0); with threshold 3 the grazing
+  // rays' midpoints err visibly (measured 0.035, 0.020 at 2); with 64 every
+  // segment is a midpoint and the narrow ETF is missed as point sampling
+  // misses it. At step 0.1 (whitened length ~0.9): within the fine check.
+  scene.Mapper->SetIntegrationModeToAdaptive();
+  ETF_CHECK(scene.Mapper->GetAdaptiveThreshold() == 1.0);
+  std::vector<float> adaptiveCoarse = scene.Render();
+  const double eAdaptiveCoarse = MaxDifference(adaptiveCoarse, analyticCoarse);
+  scene.Mapper->SetAdaptiveThreshold(3.0);
+  const double eThreshold3 = MaxDifference(scene.Render(), analyticCoarse);
+  scene.Mapper->SetAdaptiveThreshold(1.0);
+  scene.Mapper->SetSampleDistance(0.1);
+  std::vector<float> adaptiveFine = scene.Render();
+  const double eAdaptiveFine = MaxDifference(adaptiveFine, analyticFine);
+  std::printf("adaptive vs analytic: step 2 %.4f <= 1/255 (threshold 3: %.4f > 4/255), step 0.1 "
+              "%.4f < 0.01\n",
+    eAdaptiveCoarse, eThreshold3, eAdaptiveFine);
+  ETF_CHECK(eAdaptiveCoarse <= 1.0 / 255.0 + 1e-6);
+  ETF_CHECK(eThreshold3 > 4.0 / 255.0);
+  ETF_CHECK(eAdaptiveFine < 0.01);
+  scene.Mapper->SetSampleDistance(2.0);
+  const int builds = scene.Mapper->GetNumberOfShaderBuilds();
+  scene.Mapper->SetAdaptiveThreshold(64.0);
+  std::vector<float> midpointCoarse = scene.Render();
+  scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds + 1); // a threshold change rebuilds once
+  const double eMidpoint = MaxDifference(midpointCoarse, analyticFine);
+  std::printf("adaptive with threshold 64 (midpoints only) at step 2: error %.4f > 2x analytic's "
+              "%.4f\n",
+    eMidpoint, ea);
+  ETF_CHECK(eMidpoint > 2.0 * ea);
+  // Out of range: an error, nothing changes.
+  vtkNew<etf_test::MessageObserver> messages;
+  messages->Observe(scene.Mapper);
+  scene.Mapper->SetAdaptiveThreshold(0.1);
+  scene.Mapper->SetAdaptiveThreshold(std::nan(""));
+  ETF_CHECK(messages->GetErrors() == 2 && scene.Mapper->GetAdaptiveThreshold() == 64.0);
 }
 
 // Two fields: component 0 = 100 in the left half, 200 in the right half,

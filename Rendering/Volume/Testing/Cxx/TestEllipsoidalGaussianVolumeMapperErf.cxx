@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "AdaptiveSegmentIntegral.h"
 #include "etfTestUtilities.h"
 
 namespace glsl
@@ -130,5 +131,47 @@ int main()
   const float through = glsl::etf_unitSegmentIntegralAnalytic(-6.0f, 0.0f, 6.0f, 0.0f);
   const double expected = std::sqrt(2.0 * M_PI) * std::erf(6.0 / std::sqrt(2.0)) / 12.0;
   CheckBelow("segment (-6,0)-(6,0) vs closed form", std::fabs(through - expected), 1e-6);
+
+  // 5. ADAPTIVE: the branch-free closed form for segments of whitened length
+  //    >= 0.25 (the smallest threshold the mapper accepts), and the midpoint
+  //    evaluation within the Core bound L^2 exp(-C/2) / 24 (plus float rounding).
+  double longError = 0.0, midpointExcess = 0.0;
+  std::uniform_real_distribution<double> direction(-3.14159265, 3.14159265), lengths(0.25, 12.0),
+    shortLengths(0.0, 4.0);
+  for (int n = 0; n < 30000; ++n)
+  {
+    const double a[2] = { coordinate(random), coordinate(random) };
+    const double angle = direction(random);
+    const double l = lengths(random);
+    const float af[2] = { static_cast<float>(a[0]), static_cast<float>(a[1]) };
+    const float bf[2] = { static_cast<float>(a[0] + l * std::cos(angle)),
+      static_cast<float>(a[1] + l * std::sin(angle)) };
+    const double ad[2] = { af[0], af[1] }, bd[2] = { bf[0], bf[1] };
+    const float value = glsl::etf_unitSegmentIntegralLong(af[0], af[1], bf[0], bf[1]);
+    longError = std::max(longError, std::fabs(value - ReferenceIntegral(ad, bd)));
+
+    const double ls = shortLengths(random);
+    const float cf[2] = { static_cast<float>(a[0] + ls * std::cos(angle)),
+      static_cast<float>(a[1] + ls * std::sin(angle)) };
+    const double cd[2] = { cf[0], cf[1] };
+    const float midpoint = glsl::etf_unitSegmentIntegralMidpoint(af[0], af[1], cf[0], cf[1]);
+    midpointExcess = std::max(midpointExcess,
+      std::fabs(midpoint - ReferenceIntegral(ad, cd)) - etf::MidpointSegmentErrorBound(ad, cd, 2));
+  }
+  CheckBelow("max |long-segment closed form error| (float, L in [0.25, 12])", longError, 1e-6);
+  CheckBelow("max (|midpoint error| - L^2 exp(-C/2) / 24) (float, L in [0, 4])", midpointExcess,
+    2e-7);
+  // The three cases of the closed form (both ends on one side, the other, straddling).
+  const float sides[][4] = { { 0.5f, 0.2f, 3.0f, 0.2f }, { -3.0f, 0.2f, -0.5f, 0.2f },
+    { -2.0f, 0.2f, 2.0f, 0.2f }, { -1.0f, 0.0f, 0.0f, 0.0f } };
+  double sideError = 0.0;
+  for (const auto& c : sides)
+  {
+    const double ad[2] = { c[0], c[1] }, bd[2] = { c[2], c[3] };
+    sideError = std::max(sideError,
+      std::fabs(glsl::etf_unitSegmentIntegralLong(c[0], c[1], c[2], c[3]) -
+        ReferenceIntegral(ad, bd)));
+  }
+  CheckBelow("long-segment closed form, each case", sideError, 5e-7);
   return ETF_TEST_RESULT();
 }
