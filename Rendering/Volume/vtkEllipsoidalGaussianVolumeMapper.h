@@ -119,7 +119,7 @@ class VTKETFRENDERINGVOLUME_EXPORT vtkEllipsoidalGaussianVolumeMapper
   : public vtkOpenGLGPUVolumeRayCastMapper
 {
 public:
-  /** Construct a mapper with no transfer function, ANALYTIC, skipping on. */
+  /** Construct a mapper with no transfer function, ADAPTIVE, skipping on. */
   static vtkEllipsoidalGaussianVolumeMapper* New();
   vtkTypeMacro(vtkEllipsoidalGaussianVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
   /** Print the configuration, the counters and the last render's state. */
@@ -143,10 +143,12 @@ public:
   vtkEllipsoidalGaussianTransferFunction* GetTransferFunction();
 
   /**
-   * How a ray segment is integrated. ANALYTIC (initial value): exact segment
-   * integral with erf (Numerical Recipes' erfc, float); NUMERICAL: the same
+   * How a ray segment is integrated. ANALYTIC: exact segment integral with
+   * erf (Numerical Recipes' erfc, float); NUMERICAL: the same
    * segment formula with erf from a 1024-entry table over [-4, 4] (linear
-   * interpolation); POINT_SAMPLED: the ETF sum at each sample; ADAPTIVE: per
+   * interpolation); POINT_SAMPLED: the ETF sum at each sample; ADAPTIVE
+   * (initial value, the fastest at ANALYTIC's error, see
+   * Documentation/renderer.md): per
    * ETF and segment, the exact integral where the ETF is narrow against the
    * feature change across the segment (whitened length at least
    * GetAdaptiveThreshold()), else one evaluation at the segment's midpoint
@@ -260,7 +262,7 @@ protected:
 
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
-  int IntegrationMode = ANALYTIC;
+  int IntegrationMode = ADAPTIVE;
   bool EmptySpaceSkipping = true;
   double AdaptiveThreshold = 1.0;
   int NumberOfShaderBuilds = 0;

@@ -261,7 +261,8 @@ void TestNoTransferFunction()
   ETF_CHECK(messages->GetWarnings() == 1 && messages->LastContains("No ETF transfer function"));
   std::ostringstream printed;
   scene.Mapper->Print(printed);
-  ETF_CHECK(printed.str().find("IntegrationMode: Analytic") != std::string::npos);
+  ETF_CHECK(printed.str().find("IntegrationMode: Adaptive") != std::string::npos);
+  ETF_CHECK(printed.str().find("AdaptiveThreshold: 1") != std::string::npos);
   ETF_CHECK(printed.str().find("NumberOfRenders: 0") != std::string::npos);
 }
 } // namespace

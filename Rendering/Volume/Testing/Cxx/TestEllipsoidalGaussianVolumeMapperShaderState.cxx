@@ -160,7 +160,7 @@ void TestUserReplacements()
   scene.Mapper->SetIntegrationModeToPointSampled();
   rgba = scene.Render();
   ETF_CHECK(rgba[PixelA + 2] > 0.5f && rgba[PixelA] < 0.02f); // survives a rebuild
-  scene.Mapper->SetIntegrationModeToAnalytic();
+  scene.Mapper->SetIntegrationModeToAdaptive(); // the initial mode, the reference's
   property->ClearFragmentShaderReplacement("//VTK::Picking::Exit", true);
   rgba = scene.Render();
   ETF_CHECK(etf_test::MaxDifference(rgba, reference) < 1e-6);

@@ -41,9 +41,12 @@ def main():
     mapper.SetTransferFunction(functions)
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(0.5)
+    check(mapper.GetIntegrationMode() == vtkEllipsoidalGaussianVolumeMapper.ADAPTIVE,
+          "ADAPTIVE is the initial integration mode")
     mapper.SetIntegrationModeToAnalytic()
     check(mapper.GetIntegrationMode() == vtkEllipsoidalGaussianVolumeMapper.ANALYTIC,
           "integration mode setter wrapped")
+    check(mapper.GetAdaptiveThreshold() == 1.0, "adaptive threshold wrapped")
     check(mapper.GetMaximumNumberOfFunctions() == 64, "maximum number of ETFs is 64")
 
     prop = vtkVolumeProperty()
