@@ -1,22 +1,32 @@
 // Rendering benchmark: error against the exact CPU reference versus frame
-// time, for the mapper's ANALYTIC, NUMERICAL and POINT_SAMPLED modes and for
-// VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table), over
-// sample distances 0.125 .. 2 voxels, on the Engine and the tooth (both shrunk by 2 to keep
-// llvmpipe and the reference fast); plus frame times for
-// k = 3..6 ETFs (analytic vs numerical), 16 / 32 / 64 visible ETFs on a
-// synthetic 128^3 volume, empty-space skipping on vs off, the frame right
-// after an ETF edit vs an ordinary frame, and gradient shading (volume
-// property ShadeOn) vs ShadeOff on the shrunk and the full-resolution Engine
-// (the fitted engine_etfs.json set; issue 7's target: at most 1.3x).
+// time, for the mapper's ANALYTIC, NUMERICAL, POINT_SAMPLED and ADAPTIVE modes
+// and for VTK's own TF_2D (the same ETFs rasterised into a 2D RGBA table),
+// over sample distances 0.125 .. 2 voxels, on the Engine and the tooth (both
+// shrunk by 2 to keep llvmpipe and the reference fast), on their smooth
+// default ETFs and on a sharp-ETF scene (1 histogram bin along the value
+// axis), images read back in float (an RGBA32F colour attachment of the
+// window's render framebuffer); ADAPTIVE's threshold against error and time;
+// frame time per method on the full Engine at 512 x 512 with the main job's
+// default suggestions; plus frame times for k = 3..6 ETFs (analytic vs
+// numerical), 16 / 32 / 64 visible ETFs on a synthetic 128^3 volume,
+// empty-space skipping on vs off (also on the default suggestions of the full
+// Engine and tooth), the frame right after an ETF edit vs an ordinary frame,
+// and gradient shading (volume property ShadeOn) vs ShadeOff on the shrunk
+// and the full-resolution Engine (the fitted engine_etfs.json set; issue 7's
+// target: at most 1.3x).
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
-//                      [--skipping-only] [--function-count-only] [--many-functions-only]
-//                      [--shading-only]
+//                      [--8bit] [--skipping-only] [--skipping-default-only]
+//                      [--function-count-only] [--many-functions-only] [--shading-only]
+//                      [--error-only] [--sharp-only] [--modes-only]
 //
-// Prints tables and writes rendering_error_time.csv, rendering_convergence.csv,
+// Prints tables and writes rendering_error_time.csv, rendering_error_time_sharp.csv,
+// rendering_adaptive_threshold.csv, rendering_modes.csv, rendering_convergence.csv,
 // rendering_k.csv, rendering_many_functions.csv, rendering_skipping.csv,
-// rendering_edit.csv, rendering_shading.csv into the output directory;
-// Benchmarks/plot_rendering.py draws the error-vs-time PNG.
+// rendering_skipping_default.csv, rendering_edit.csv, rendering_shading.csv (and
+// one PNG per method and scene at 0.5 voxel) into the output directory;
+// Benchmarks/plot_rendering.py draws the error-vs-time PNGs and the
+// equal-RMSE speed-ups.
 // Frame time: median over an orbit of views (azimuth steps of 360/views),
 // each a Render() followed by WaitForCompletion(). Errors: RMSE and maximum
 // over all pixels and RGBA channels at two of the views.
@@ -92,6 +102,7 @@ struct Options
   bool SharpOnly = false;         // only the sharp-ETF error-vs-time rows and thresholds
   bool ModesOnly = false;         // only the full-Engine frame times per mode (512 x 512)
   bool ErrorOnly = false;         // only the smooth error-vs-time rows
+  bool SkippingDefaultOnly = false; // only skipping on the default suggestions (full data)
   bool Float = true;              // read images back from a float framebuffer
 };
 
@@ -815,11 +826,12 @@ void ManyFunctions(Bench& bench, std::ofstream& csv)
   }
 }
 
-void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
+void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv,
+  int mode = vtkEllipsoidalGaussianVolumeMapper::ANALYTIC)
 {
   bench.Use(d);
   bench.Mapper->SetTransferFunction(d.Functions);
-  bench.Mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ANALYTIC);
+  bench.Mapper->SetIntegrationMode(mode);
   bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
   double t[2];
   vtkSmartPointer<vtkFloatArray> image[2];
@@ -836,11 +848,15 @@ void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv)
   const double difference = etf_test::ComparePixels(image[0], image[1], n, n, 4).Maximum;
   int counts[3];
   bench.Mapper->GetBlockCounts(counts);
-  std::printf("\n%s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of %d blocks "
-              "active, max |on - off| %.4f)\n",
-    d.Name.c_str(), t[0], t[1], t[1] > 0 ? t[0] / t[1] : 0.0,
+  std::printf("\n%s, %s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of %d "
+              "blocks active, max |on - off| %.4f)\n",
+    d.Name.c_str(), bench.Mapper->GetIntegrationModeAsString(), t[0], t[1],
+    t[1] > 0 ? t[0] / t[1] : 0.0,
     bench.Mapper->GetNumberOfActiveBlocks(), counts[0] * counts[1] * counts[2], difference);
-  csv << d.Name << "," << t[0] << "," << t[1] << "," << difference << "\n";
+  csv << d.Name << "," << bench.Mapper->GetIntegrationModeAsString() << "," << t[0] << ","
+      << t[1] << "," << difference << "," << bench.Mapper->GetNumberOfActiveBlocks() << ","
+      << counts[0] * counts[1] * counts[2] << "\n";
+  csv.flush();
 }
 
 // The baseline test's fitted Engine ETFs (Rendering/Volume/Testing/Data/engine_etfs.json).
@@ -874,6 +890,34 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
   if (fitted.Functions)
   {
     Skipping(bench, fitted, csv);
+  }
+}
+
+// Skipping on the main job's default suggestions (vtkGMMHistogramFilter's
+// defaults, background ETFs hidden) on the full-resolution Engine and tooth,
+// for ANALYTIC and ADAPTIVE, two rounds each (on/off alternate inside one).
+void SkippingDefaultSuggestions(Bench& bench, std::ofstream& csv)
+{
+  for (const char* name : { "engine", "tooth" })
+  {
+    Dataset d{ std::string(name) + "-full-default",
+      Load(bench.Opt.DataDirectory + "/" + name + "_ct.nhdr", 1), nullptr, 1.0 };
+    d.Functions = DefaultSuggestions(d.Image);
+    int visible = 0;
+    for (int j = 0; j < d.Functions->GetNumberOfFunctions(); ++j)
+    {
+      visible += d.Functions->GetVisibility(j) ? 1 : 0;
+    }
+    std::printf("\n%s: %d ETFs, %d visible\n", d.Name.c_str(), d.Functions->GetNumberOfFunctions(),
+      visible);
+    for (int round = 0; round < 2; ++round)
+    {
+      for (int mode :
+        { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE })
+      {
+        Skipping(bench, d, csv, mode);
+      }
+    }
   }
 }
 
@@ -1025,6 +1069,10 @@ int main(int argc, char* argv[])
     {
       options.ModesOnly = true;
     }
+    else if (arg == "--skipping-default-only")
+    {
+      options.SkippingDefaultOnly = true;
+    }
     else if (arg == "--error-only")
     {
       options.ErrorOnly = true;
@@ -1072,12 +1120,20 @@ int main(int argc, char* argv[])
   Bench bench(options);
   bench.UseFloatFramebuffer(options.Float);
   const std::string out = options.OutputDirectory + "/";
-  const std::string skippingHeader = "dataset,skipping_off_s,skipping_on_s,max_abs_difference\n";
+  const std::string skippingHeader =
+    "dataset,mode,skipping_off_s,skipping_on_s,max_abs_difference,active_blocks,blocks\n";
   if (options.SkippingOnly)
   {
     std::ofstream skipping(out + "rendering_skipping.csv");
     skipping << skippingHeader;
     SkippingRows(bench, datasets, skipping);
+    return 0;
+  }
+  if (options.SkippingDefaultOnly)
+  {
+    std::ofstream skipping(out + "rendering_skipping_default.csv");
+    skipping << skippingHeader;
+    SkippingDefaultSuggestions(bench, skipping);
     return 0;
   }
   const std::string shadingHeader =
@@ -1182,6 +1238,9 @@ int main(int argc, char* argv[])
   std::ofstream skipping(out + "rendering_skipping.csv");
   skipping << skippingHeader;
   SkippingRows(bench, datasets, skipping);
+  std::ofstream skippingDefault(out + "rendering_skipping_default.csv");
+  skippingDefault << skippingHeader;
+  SkippingDefaultSuggestions(bench, skippingDefault);
 
   std::ofstream many(out + "rendering_many_functions.csv");
   many << manyHeader;

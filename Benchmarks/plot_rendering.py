@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
-"""Error-vs-time curves from BenchmarkRendering's rendering_error_time.csv.
+"""Error-vs-time curves from BenchmarkRendering's rendering_error_time*.csv.
 
 One panel per dataset, one curve per method (Analytic, Numerical,
-PointSampled, TF_2D); each point is one sample distance (labelled in voxels).
-x: median frame time (s), y: RMSE against the CPU reference (log-log).
+PointSampled, Adaptive, TF_2D); each point is one sample distance (labelled
+in voxels). x: median frame time (s), y: RMSE against the CPU reference
+(log-log). Also prints, for each sample distance of the --mode method
+(default Adaptive), how much longer every other method needs to reach the
+same RMSE ("equal-RMSE speed-up"; times interpolated log-log along each
+curve, "-" where a curve never gets there).
 
-    /usr/bin/python3 Benchmarks/plot_rendering.py rendering_error_time.csv [out.png]
+    /usr/bin/python3 Benchmarks/plot_rendering.py rendering_error_time.csv [out.png] [--mode M]
 """
 import csv
+import math
 import sys
 from collections import defaultdict
 
@@ -30,7 +35,8 @@ def read_rows(path):
 def plot(data, out_path):
     datasets = sorted(data)
     fig, axes = plt.subplots(1, len(datasets), figsize=(6 * len(datasets), 4.5), squeeze=False)
-    markers = {"Analytic": "o", "Numerical": "s", "PointSampled": "^", "TF_2D": "D"}
+    markers = {"Analytic": "o", "Numerical": "s", "PointSampled": "^", "Adaptive": "*",
+               "TF_2D": "D"}
     for ax, name in zip(axes[0], datasets):
         for method, points in sorted(data[name].items()):
             points.sort(key=lambda p: p[3])
@@ -52,12 +58,51 @@ def plot(data, out_path):
     print(f"wrote {out_path}")
 
 
+def time_to_reach(points, target):
+    """Least frame time at which a curve (points: time, rmse, ...) has RMSE <= target."""
+    best = None
+    pts = sorted(points, key=lambda p: p[3], reverse=True)  # coarse to fine
+    for p in pts:
+        if p[1] <= target:
+            best = p[0] if best is None else min(best, p[0])
+    for a, b in zip(pts, pts[1:]):
+        (ta, ea), (tb, eb) = a[:2], b[:2]
+        if min(ea, eb) <= target <= max(ea, eb) and ea != eb and min(ta, tb, ea, eb) > 0:
+            w = (math.log(target) - math.log(ea)) / (math.log(eb) - math.log(ea))
+            t = math.exp(math.log(ta) + w * (math.log(tb) - math.log(ta)))
+            best = t if best is None else min(best, t)
+    return best
+
+
+def equal_rmse(data, mode):
+    for name in sorted(data):
+        if mode not in data[name]:
+            continue
+        others = [m for m in sorted(data[name]) if m != mode]
+        print(f"\n{name}: time other methods need for {mode}'s RMSE, as a multiple of {mode}'s")
+        print(f"  {'dist':>5} {'RMSE':>9} {'time s':>8} " + " ".join(f"{m:>12}" for m in others))
+        for t, e, _, d in sorted(data[name][mode], key=lambda p: p[3]):
+            cells = []
+            for m in others:
+                tm = time_to_reach(data[name][m], e)
+                cells.append(f"{tm / t:12.2f}" if tm is not None and t > 0 else f"{'-':>12}")
+            print(f"  {d:5g} {e:9.5f} {t:8.4f} " + " ".join(cells))
+
+
 def main():
-    if len(sys.argv) < 2:
+    args = [a for a in sys.argv[1:]]
+    mode = "Adaptive"
+    if "--mode" in args:
+        i = args.index("--mode")
+        mode = args[i + 1]
+        del args[i:i + 2]
+    if not args:
         print(__doc__)
         return 1
-    out = sys.argv[2] if len(sys.argv) > 2 else "rendering_error_time.png"
-    plot(read_rows(sys.argv[1]), out)
+    out = args[1] if len(args) > 1 else "rendering_error_time.png"
+    data = read_rows(args[0])
+    plot(data, out)
+    equal_rmse(data, mode)
     return 0
 
 
