@@ -441,10 +441,39 @@ std::uint64_t InsertionSeed(std::uint64_t seed, std::size_t components)
   return seed ^ (0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(components) + 1));
 }
 
+/// Scales the unlocked weights so that all weights sum to 1. An edited set's
+/// weights need not (an ETF added by hand has weight 1), and insertion
+/// compares likelihoods: an unnormalised start is credited log(sum of
+/// weights) that no refit, whose weights do sum to 1, can match, so nothing
+/// would ever be inserted. Locked components keep their weights.
+void NormalizeUnlockedWeights(GaussianMixture& mixture)
+{
+  double locked = 0.0;
+  double unlocked = 0.0;
+  for (const GaussianComponent& component : mixture.GetComponents())
+  {
+    (component.Locked ? locked : unlocked) += component.Weight;
+  }
+  if (!(unlocked > 0.0) || !std::isfinite(unlocked) || !(locked < 1.0))
+  {
+    return; // nothing to scale, or no weight left: the caller refuses
+  }
+  const double scale = (1.0 - locked) / unlocked;
+  for (GaussianComponent& component : mixture.GetComponents())
+  {
+    if (!component.Locked)
+    {
+      component.Weight *= scale;
+    }
+  }
+}
+
 /// One greedy insertion on prepared columns; false leaves mixture untouched.
-bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& mixture,
+bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& input,
   const GreedySettings& settings, double& meanLogLikelihood, int& emIterations)
 {
+  GaussianMixture mixture = input;
+  NormalizeUnlockedWeights(mixture);
   MixtureState state;
   if (mixture.Empty() || !ComputeState(samples, mixture, state) ||
     !(state.LockedWeight < 1.0 - 1e-9))
@@ -499,7 +528,7 @@ bool InsertIntoColumns(const ColumnSamples& samples, GaussianMixture& mixture,
   {
     return false;
   }
-  mixture = grown;
+  input = grown;
   meanLogLikelihood = em.MeanLogLikelihood;
   emIterations += em.Iterations;
   return true;

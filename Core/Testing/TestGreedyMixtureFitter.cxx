@@ -241,6 +241,40 @@ void TestInsertionAroundLockedComponent()
   ETF_CHECK_NEAR(partial[1].Weight, 0.7, 1e-12);
 }
 
+/// A hand-edited set's weights need not sum to 1 (an ETF added by hand has
+/// weight 1). Insertion must judge the mixture as the density it describes:
+/// the same result as from the normalised mixture, locked weights kept.
+void TestInsertionIntoUnnormalisedMixture()
+{
+  // A 3-component fit of 3 clusters: one more component gains little, less
+  // than the log(3) an unnormalised start would be credited.
+  const etf::GaussianMixture truth = Clusters(3);
+  const etf::WeightedSamples points = Draw(truth, 9000, 11);
+  etf::GreedySettings settings = DefaultSettings(0.01);
+  settings.Criterion = etf::ComponentCountCriterion::Fixed;
+  settings.MaximumComponents = 3;
+  etf::GaussianMixture reference = etf::FitGreedyMixture(points, settings);
+  ETF_CHECK(reference.Size() == 3);
+  reference[0].Locked = true;
+  etf::GaussianMixture edited = reference;
+  edited[1].Weight *= 4.0; // as a hand-edited set may carry them
+  edited[2].Weight *= 4.0;
+  settings.MaximumComponents = 4;
+
+  ETF_CHECK(etf::InsertComponent(points, reference, settings));
+  ETF_CHECK(etf::InsertComponent(points, edited, settings));
+  ETF_CHECK(edited.Size() == 4 && reference.Size() == 4);
+  ETF_CHECK(SameBits(edited[0], reference[0]) && edited[0].Locked);
+  double total = 0.0;
+  for (std::size_t j = 0; j < edited.Size() && j < reference.Size(); ++j)
+  {
+    total += edited[j].Weight;
+    ETF_CHECK_NEAR(edited[j].Weight, reference[j].Weight, 1e-9);
+    ETF_CHECK((edited[j].Mean - reference[j].Mean).norm() < 1e-6);
+  }
+  ETF_CHECK_NEAR(total, 1.0, 1e-12);
+}
+
 void TestDeterminism()
 {
   const etf::GaussianMixture truth = Clusters(5);
@@ -359,6 +393,7 @@ int main()
   TestGainThreshold();
   TestFixedCount();
   TestInsertionAroundLockedComponent();
+  TestInsertionIntoUnnormalisedMixture();
   TestDeterminism();
   TestInvalidInput();
   PrintTimings();
