@@ -29,7 +29,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
   RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
-  jsoncpp)
+  jsoncpp
+  # IO/Volume (every volume format) and Interaction/Explorer (Context2D items)
+  IOImage IOLegacy IOXML InteractionStyle RenderingContext2D RenderingContextOpenGL2
+  ViewsContext2D)
 # What the modules themselves need (vtketf-config.cmake asks for these).
 set(vtketf_vtk_module_components ${vtketf_vtk_components})
 if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
@@ -76,7 +79,9 @@ set(vtketf_module_dirs
   Filters/Histogram
   Filters/Mixture
   Rendering/Volume
-  Rendering/Reference)
+  Rendering/Reference
+  IO/Volume
+  Interaction/Explorer)
 if (VTKETF_BUILD_HEADLESS)
   list(APPEND vtketf_module_dirs Rendering/Headless)
 endif ()

@@ -24,6 +24,10 @@ from .vtketfFiltersHistogram import *  # noqa: F401,F403
 from .vtketfFiltersMixture import *  # noqa: F401,F403
 from .vtketfRenderingVolume import *  # noqa: F401,F403
 from .vtketfRenderingReference import *  # noqa: F401,F403
+from .vtketfIOVolume import *  # noqa: F401,F403
+import vtkmodules.vtkRenderingContext2D  # noqa: F401 (the explorer's items)
+import vtkmodules.vtkInteractionStyle  # noqa: F401
+from .vtketfInteractionExplorer import *  # noqa: F401,F403
 from .arrays import etf_arrays  # noqa: F401
 
 try:

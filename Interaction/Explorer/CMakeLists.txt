@@ -1,0 +1,7 @@
+set(classes
+  vtkETFExplorerInteractorStyle
+  vtkETFInteractiveSampling
+  vtkETFPreviewStrip)
+
+vtk_module_add_module(vtketf::ETFInteractionExplorer
+  CLASSES ${classes})
