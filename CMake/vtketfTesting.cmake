@@ -20,9 +20,11 @@ set(VTKETF_TEST_VTK_LIBRARIES
   VTK::FiltersCore VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::ImagingStatistics
   VTK::IOImage VTK::IOLegacy
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  VTK::InteractionStyle VTK::RenderingFreeType VTK::TestingRendering)
+  VTK::InteractionStyle VTK::RenderingFreeType VTK::TestingRendering
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingUI)
 set(VTKETF_TEST_AUTOINIT_MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+  VTK::RenderingContextOpenGL2)
 
 # The module a Testing/<kind> folder belongs to, as "CommonTransferFunction".
 function (_vtketf_test_module_name var)

@@ -28,27 +28,6 @@ public:
   }
   void UseInteractor(vtkRenderWindowInteractor* interactor) { this->Interactor = interactor; }
   bool LastEventTaken() const { return this->Taken; }
-  void OnMouseMove() override { this->Handle(&vtkContextInteractorStyle::OnMouseMove); }
-  void OnLeftButtonDown() override { this->Handle(&vtkContextInteractorStyle::OnLeftButtonDown); }
-  void OnLeftButtonUp() override { this->Handle(&vtkContextInteractorStyle::OnLeftButtonUp); }
-  void OnMiddleButtonDown() override
-  {
-    this->Handle(&vtkContextInteractorStyle::OnMiddleButtonDown);
-  }
-  void OnMiddleButtonUp() override { this->Handle(&vtkContextInteractorStyle::OnMiddleButtonUp); }
-  void OnRightButtonDown() override { this->Handle(&vtkContextInteractorStyle::OnRightButtonDown); }
-  void OnRightButtonUp() override { this->Handle(&vtkContextInteractorStyle::OnRightButtonUp); }
-  void OnMouseWheelForward() override
-  {
-    this->Handle(&vtkContextInteractorStyle::OnMouseWheelForward);
-  }
-  void OnMouseWheelBackward() override
-  {
-    this->Handle(&vtkContextInteractorStyle::OnMouseWheelBackward);
-  }
-  void OnKeyPress() override { this->Handle(&vtkContextInteractorStyle::OnKeyPress); }
-  void OnKeyRelease() override { this->Handle(&vtkContextInteractorStyle::OnKeyRelease); }
-
   void OnSceneModified() override
   {
     if (this->Interactor)
@@ -57,15 +36,17 @@ public:
     }
   }
 
-protected:
+  // Calls one of vtkContextInteractorStyle's handlers (not overridden here,
+  // so the virtual call lands there). It passes an event no item took to
+  // vtkInteractorStyle's handler, which for these events does nothing; a
+  // dirty scene after it means "taken".
   void Handle(void (vtkContextInteractorStyle::*handler)())
   {
-    // The base class passes an event no item took to vtkInteractorStyle's
-    // handler, which for these events does nothing or fires the event the
-    // explorer style answers itself; a dirty scene after it means "taken".
     this->Taken = false;
     (this->*handler)();
   }
+
+protected:
   void RenderNow() override
   {
     vtkContextScene* scene = this->GetScene();
@@ -144,7 +125,7 @@ bool vtkETFExplorerInteractorStyle::Forward(
   interactor->SetEventPosition(position[0] - origin[0], position[1] - origin[1]);
   interactor->SetLastEventPosition(last[0] - origin[0], last[1] - origin[1]);
   auto* forwarder = static_cast<SceneForwarder*>(entry.Forwarder.Get());
-  (forwarder->*handler)();
+  forwarder->Handle(handler);
   interactor->SetEventPosition(position);
   interactor->SetLastEventPosition(last);
   ++this->NumberOfSceneEvents;

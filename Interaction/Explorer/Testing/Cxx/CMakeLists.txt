@@ -1,0 +1,3 @@
+vtketf_add_cxx_tests(LINK vtketf::ETFInteractionExplorer vtketf::ETFRenderingVolume
+  vtketf::ETFCommonTransferFunction VTK::RenderingContext2D VTK::RenderingUI
+  LABELS rendering explorer)
