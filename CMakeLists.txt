@@ -30,15 +30,16 @@ set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
   RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
   jsoncpp
+  CommonTransforms RenderingContext2D
   # IO/Volume (every volume format) and Interaction/Explorer (Context2D items)
-  IOImage IOLegacy IOXML InteractionStyle RenderingContext2D RenderingContextOpenGL2
-  ViewsContext2D)
+  IOImage IOLegacy IOXML InteractionStyle RenderingContextOpenGL2 ViewsContext2D)
 # What the modules themselves need (vtketf-config.cmake asks for these).
 set(vtketf_vtk_module_components ${vtketf_vtk_components})
 if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
   list(APPEND vtketf_vtk_components
     FiltersCore ImagingCore ImagingGeneral ImagingMath ImagingStatistics
-    IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering)
+    IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering
+    RenderingContextOpenGL2 ViewsContext2D ViewsCore)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtketf_vtk_components}
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
@@ -80,6 +81,7 @@ set(vtketf_module_dirs
   Filters/Mixture
   Rendering/Volume
   Rendering/Reference
+  Interaction/Editor
   IO/Volume
   Interaction/Explorer)
 if (VTKETF_BUILD_HEADLESS)

@@ -1,0 +1,23 @@
+set(classes
+  vtkETFEditorTextOverlay
+  vtkETFHistogramEditorItem
+  vtkETFHistogramImageItem)
+
+# Plain C++ helpers (not wrapped, not installed): view mapping, ellipse
+# geometry and handle hit-testing, drawing, voxel fractions and EM actions.
+set(private_sources
+  vtkETFEditorDrag.cxx
+  vtkETFEditorGeometry.cxx
+  vtkETFEditorMixtureActions.cxx
+  vtkETFEditorPainting.cxx)
+set(private_headers
+  vtkETFEditorDrag.h
+  vtkETFEditorGeometry.h
+  vtkETFEditorMixtureActions.h
+  vtkETFEditorPainting.h)
+
+vtk_module_add_module(vtketf::ETFInteractionEditor
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(vtketf::ETFInteractionEditor PRIVATE vtketf::Core)
