@@ -2,7 +2,8 @@
 add_executable(etf-explore etf-explore.cxx etfContactSheet.cxx etfHistogramPlot.cxx)
 target_link_libraries(etf-explore PRIVATE
   vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume vtketf::ETFIOJSON
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
+  vtketf::ETFIOVolume vtketf::ETFInteractionExplorer
+  VTK::CommonCore VTK::RenderingUI VTK::RenderingContextOpenGL2 VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
 if (TARGET vtketf::ETFRenderingHeadless)
@@ -11,5 +12,6 @@ if (TARGET vtketf::ETFRenderingHeadless)
   target_compile_definitions(etf-explore PRIVATE VTKETF_HAVE_HEADLESS=1)
 endif ()
 vtk_module_autoinit(TARGETS etf-explore MODULES
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
+  VTK::RenderingContextOpenGL2)
 install(TARGETS etf-explore RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,10 +1,15 @@
-// etf-explore: the main job. Reads a volume, builds the (value, gradient
-// magnitude) histogram, fits the mixture by greedy EM, prints the components
-// and writes <prefix>-histogram.png (the histogram with each ETF's one- and
-// two-sigma ellipses in its colour), <prefix>-etf.json (the ETF set) and
-// <prefix>-render.png (the volume rendered with the ETFs, beside the
-// histogram). With a display it then opens an interactive window; without
-// one it renders through EGL, with no X server.
+// etf-explore: the main job and the explorer. Reads a volume (any format
+// vtkETFVolumeReader knows), builds the (value, gradient magnitude) histogram
+// (or two fields of one array: --feature), fits the mixture by greedy EM (or
+// starts from a saved set: --state), prints the components and writes
+// <prefix>-histogram.png (the histogram with each ETF's one- and two-sigma
+// ellipses in its colour), <prefix>-etf.json (the ETF set), <prefix>-render.png
+// (the volume rendered with the ETFs, beside the histogram) and
+// <prefix>-components.png. With a display it then opens the explorer window
+// (3D view, histogram editor, preview strip: vtkETFExplorer). --replay LOG
+// plays a vtkInteractorEventRecorder log into the explorer instead (off
+// screen, or through EGL without X) and writes <prefix>-explorer.png and
+// <prefix>-explorer-etf.json, the set after the replay.
 #include "etfContactSheet.h"
 #include "etfHistogramPlot.h"
 
@@ -12,11 +17,18 @@
 #include "vtkEGLHeadlessRenderWindow.h"
 #endif
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkETFComponentPreviews.h"
+#include "vtkETFExplorer.h"
+#include "vtkETFFeatureSpace.h"
+#include "vtkETFJSONReader.h"
+#include "vtkETFPreviewStrip.h"
+#include "vtkETFVolumeReader.h"
+#include "vtkGenericRenderWindowInteractor.h"
+#include "vtkInteractorEventRecorder.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 #include "vtkImageAppend.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -31,7 +43,6 @@
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
@@ -39,6 +50,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -58,14 +70,22 @@ struct Options
   bool Window = true;
   bool KeepBackground = false;
   double SampleDistance = 0.5;
+  std::string State;     // --state: start from this saved set
+  std::string Feature;   // --feature ARRAY[:C0:C1]: TWO_FIELDS of one array
+  std::string Replay;    // --replay: an event log played into the explorer
+  std::string Record;    // --record: the explorer's events written to this log
+  int ExplorerSize[2] = { 1200, 750 };
 };
 
 void PrintUsage()
 {
-  std::cerr << "usage: etf-explore VOLUME.nhdr [--output PREFIX] [--max-components K]\n"
+  std::cerr << "usage: etf-explore VOLUME [--output PREFIX] [--max-components K]\n"
                "                   [--components K] [--seed S] [--plot-size PIXELS]\n"
                "                   [--sample-distance VOXELS] [--keep-background]\n"
-               "                   [--no-render] [--no-window]\n";
+               "                   [--state SET.json] [--feature ARRAY[:C0:C1]]\n"
+               "                   [--replay EVENTS.log] [--record EVENTS.log]\n"
+               "                   [--explorer-size W H] [--no-render] [--no-window]\n"
+               "VOLUME: .nrrd .nhdr .vti .mha .mhd .nii .nii.gz .dcm .vtk or a DICOM folder\n";
 }
 
 bool ParseOptions(int argc, char* argv[], Options& options)
@@ -86,6 +106,19 @@ bool ParseOptions(int argc, char* argv[], Options& options)
       options.PlotSize = std::atoi(argv[++i]);
     else if (arg == "--sample-distance" && hasValue)
       options.SampleDistance = std::atof(argv[++i]);
+    else if (arg == "--state" && hasValue)
+      options.State = argv[++i];
+    else if (arg == "--feature" && hasValue)
+      options.Feature = argv[++i];
+    else if (arg == "--replay" && hasValue)
+      options.Replay = argv[++i];
+    else if (arg == "--record" && hasValue)
+      options.Record = argv[++i];
+    else if (arg == "--explorer-size" && i + 2 < argc)
+    {
+      options.ExplorerSize[0] = std::atoi(argv[++i]);
+      options.ExplorerSize[1] = std::atoi(argv[++i]);
+    }
     else if (arg == "--keep-background")
       options.KeepBackground = true;
     else if (arg == "--no-render")
@@ -98,7 +131,8 @@ bool ParseOptions(int argc, char* argv[], Options& options)
       return false;
   }
   return !options.Input.empty() && options.MaximumComponents > 0 && options.PlotSize > 15 &&
-    options.SampleDistance > 0.0;
+    options.SampleDistance > 0.0 && options.ExplorerSize[0] >= 320 &&
+    options.ExplorerSize[1] >= 240;
 }
 
 bool HaveDisplay()
@@ -107,13 +141,15 @@ bool HaveDisplay()
   return display && *display;
 }
 
-// A window on screen when there is a display, else one without X (EGL).
-vtkSmartPointer<vtkRenderWindow> MakeWindow(int size)
+// A window on screen when there is a display, else one without X (EGL);
+// offScreen keeps it off screen under X too (a replay shows nothing).
+vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height, bool offScreen = false)
 {
   vtkSmartPointer<vtkRenderWindow> window;
   if (HaveDisplay())
   {
     window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(offScreen ? 1 : 0);
   }
   else
   {
@@ -125,7 +161,7 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(int size)
     window->SetOffScreenRendering(1);
 #endif
   }
-  window->SetSize(size, size);
+  window->SetSize(width, height);
   window->SetMultiSamples(0);
   window->SetWindowName("etf-explore");
   return window;
@@ -157,7 +193,7 @@ struct Scene
 
   Scene(vtkImageData* image, vtkEllipsoidalGaussianTransferFunction* functions,
     const Options& options, int size)
-    : Window(MakeWindow(size))
+    : Window(MakeWindow(size, size))
   {
     this->Renderer->SetBackground(0.0, 0.0, 0.0);
     this->Window->AddRenderer(this->Renderer);
@@ -182,17 +218,6 @@ struct Scene
   {
     this->Window->Render();
     return Grab(this->Window);
-  }
-
-  void Interact()
-  {
-    std::cout << "interactive window open: rotate with the mouse, press q to quit\n";
-    vtkNew<vtkRenderWindowInteractor> interactor;
-    vtkNew<vtkInteractorStyleTrackballCamera> style;
-    interactor->SetInteractorStyle(style);
-    interactor->SetRenderWindow(this->Window);
-    interactor->Initialize();
-    interactor->Start();
   }
 };
 
@@ -270,6 +295,102 @@ void PrintComponents(vtkTable* table, vtkEllipsoidalGaussianTransferFunction* fu
     std::cout.unsetf(std::ios::fixed);
   }
 }
+// --feature ARRAY[:C0:C1]: the two features are components C0 and C1 (0 and
+// 1 by default) of the point array ARRAY (TWO_FIELDS).
+bool ApplyFeature(const std::string& feature, vtkGMMHistogramFilter* fitter)
+{
+  std::string name = feature;
+  int components[2] = { 0, 1 };
+  const std::size_t colon = feature.find(':');
+  if (colon != std::string::npos)
+  {
+    name = feature.substr(0, colon);
+    if (std::sscanf(feature.c_str() + colon + 1, "%d:%d", components, components + 1) != 2 ||
+      components[0] < 0 || components[1] < 0)
+    {
+      std::cerr << "etf-explore: --feature " << feature << ": expected ARRAY:C0:C1\n";
+      return false;
+    }
+  }
+  vtkETFFeatureSpace* space = fitter->GetFeatureSpace();
+  space->SetModeToTwoFields();
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    space->SetArrayName(axis, name.c_str());
+    space->SetArrayComponent(axis, components[axis]);
+  }
+  return true;
+}
+
+// The explorer in window (on screen, off screen or EGL), set up and rendered once.
+struct Explorer
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkETFExplorer> View;
+
+  Explorer(vtkImageData* image, vtkEllipsoidalGaussianTransferFunction* functions,
+    vtkGMMHistogramFilter* fitter, const Options& options, bool offScreen)
+    : Window(MakeWindow(options.ExplorerSize[0], options.ExplorerSize[1], offScreen))
+  {
+    this->Window->SetWindowName("etf-explore: the explorer (h: help over the histogram)");
+    this->View->SetInputData(image);
+    this->View->SetTransferFunction(functions);
+    this->View->SetMixtureFilter(fitter);
+    this->View->SetSampleDistance(options.SampleDistance);
+    this->View->SetRenderWindow(this->Window);
+    this->View->ResetCamera();
+  }
+};
+
+// Plays the log into the explorer through an interactor that needs no
+// display; returns false when the log cannot be read.
+bool Replay(Explorer& explorer, const std::string& log)
+{
+  vtkNew<vtkGenericRenderWindowInteractor> interactor;
+  explorer.View->SetupInteractor(interactor);
+  interactor->Initialize();
+  explorer.View->Render();
+  vtkNew<vtkInteractorEventRecorder> recorder;
+  recorder->SetInteractor(interactor);
+  recorder->SetFileName(log.c_str());
+  std::ifstream probe(log);
+  if (!probe)
+  {
+    std::cerr << "etf-explore: cannot read the event log " << log << "\n";
+    return false;
+  }
+  recorder->Play();
+  explorer.View->Render(); // the still frame after the last event
+  std::cout << "replayed " << log << ": " << explorer.View->GetNumberOfFrames() << " frames ("
+            << explorer.View->GetNumberOfInteractiveFrames() << " while dragging), "
+            << explorer.View->GetPreviewStrip()->GetPreviews()->GetNumberOfPreviewRenders()
+            << " thumbnails rendered\n";
+  return true;
+}
+
+void Interact(Explorer& explorer, const std::string& record)
+{
+  std::cout << "explorer open: drag the ETFs on the histogram, rotate the volume with the mouse, "
+               "click a thumbnail to select; h over the histogram lists the keys; q quits\n";
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  explorer.View->SetupInteractor(interactor);
+  vtkNew<vtkInteractorEventRecorder> recorder;
+  if (!record.empty())
+  {
+    recorder->SetInteractor(interactor);
+    recorder->SetFileName(record.c_str());
+    recorder->On();
+    recorder->Record();
+  }
+  interactor->Initialize();
+  explorer.View->Render();
+  interactor->Start();
+  if (!record.empty())
+  {
+    recorder->Stop();
+    std::cout << "recorded the session's events into " << record << "\n";
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -281,12 +402,21 @@ int main(int argc, char* argv[])
     return 2;
   }
 
-  vtkNew<vtkNrrdReader> reader;
+  vtkNew<vtkETFVolumeReader> reader;
   reader->SetFileName(options.Input.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    return 1; // the reader said why
+  }
 
   vtkNew<vtkGMMHistogramFilter> fitter;
   fitter->SetInputConnection(reader->GetOutputPort());
   fitter->SetSeed(options.Seed);
+  if (!options.Feature.empty() && !ApplyFeature(options.Feature, fitter))
+  {
+    return 2;
+  }
   if (options.FixedComponents > 0)
   {
     fitter->SetComponentCountCriterionToFixed();
@@ -299,17 +429,35 @@ int main(int argc, char* argv[])
   fitter->Update();
 
   vtkTable* components = vtkTable::SafeDownCast(fitter->GetOutputDataObject(1));
-  vtkEllipsoidalGaussianTransferFunction* functions = fitter->GetTransferFunction();
+  // The explorer edits a copy: the editor refits through the filter, whose
+  // own output must not be the set it edits.
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> functions;
+  functions->DeepCopy(fitter->GetTransferFunction());
   if (!components || components->GetNumberOfRows() == 0)
   {
     std::cerr << "etf-explore: no mixture could be fitted to " << options.Input << "\n";
     return 1;
   }
-  std::cout << options.Input << ": " << components->GetNumberOfRows()
-            << " components (value, gradient magnitude in world units)\n";
+  std::cout << options.Input << ": " << components->GetNumberOfRows() << " components ("
+            << (options.Feature.empty() ? std::string("value, gradient magnitude in world units")
+                                        : fitter->GetFeatureSpace()->Describe())
+            << ")\n";
   PrintComponents(components, functions);
   std::cout << "test ray through the background: " << std::setprecision(3)
             << 100.0 * fitter->GetBackgroundRayOpacity() << "% opacity from the shown ETFs\n";
+  if (!options.State.empty())
+  {
+    // A saved set replaces the fitted one (the histogram stays the fit's).
+    vtkNew<vtkETFJSONReader> stateReader;
+    stateReader->SetFileName(options.State.c_str());
+    if (!stateReader->ReadInto(functions))
+    {
+      return 1;
+    }
+    functions->ClearHistory();
+    std::cout << "started from " << options.State << ": " << functions->GetNumberOfFunctions()
+              << " ETFs\n";
+  }
 
   const std::string jsonName = options.OutputPrefix + "-etf.json";
   vtkNew<vtkETFJSONWriter> jsonWriter;
@@ -337,34 +485,56 @@ int main(int argc, char* argv[])
   }
 
   vtkImageData* image = reader->GetOutput();
-  Scene scene(image, functions, options, options.PlotSize);
-  auto rendering = scene.Render();
-  auto plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
-  vtkNew<vtkImageAppend> sideBySide;
-  sideBySide->SetAppendAxis(0);
-  sideBySide->AddInputData(rendering);
-  sideBySide->AddInputData(plot);
-  sideBySide->Update();
-  if (!WritePNG(sideBySide->GetOutput(), options.OutputPrefix + "-render.png"))
   {
-    return 1;
+    Scene scene(image, functions, options, options.PlotSize);
+    auto rendering = scene.Render();
+    auto plot = PlotHistogramWithEllipses(fitter->GetOutput(0), functions, options.PlotSize);
+    vtkNew<vtkImageAppend> sideBySide;
+    sideBySide->SetAppendAxis(0);
+    sideBySide->AddInputData(rendering);
+    sideBySide->AddInputData(plot);
+    sideBySide->Update();
+    if (!WritePNG(sideBySide->GetOutput(), options.OutputPrefix + "-render.png"))
+    {
+      return 1;
+    }
+
+    // The paper's Fig. 1(a): every ETF alone, hidden ones too, on one sheet.
+    vtkNew<vtkETFComponentPreviews> previews;
+    auto previewWindow = MakeWindow(128, 128);
+    const std::vector<ContactSheetEntry> entries =
+      PreviewEntries(image, functions, components, scene, previews, previewWindow);
+    auto numbered = PlotHistogramWithEllipses(
+      fitter->GetOutput(0), functions, options.PlotSize, /*numbered=*/true);
+    if (!WritePNG(ComposeContactSheet(numbered, rendering, entries),
+          options.OutputPrefix + "-components.png"))
+    {
+      return 1;
+    }
   }
 
-  // The paper's Fig. 1(a): every ETF alone, hidden ones too, on one sheet.
-  vtkNew<vtkETFComponentPreviews> previews;
-  auto previewWindow = MakeWindow(128);
-  const std::vector<ContactSheetEntry> entries =
-    PreviewEntries(image, functions, components, scene, previews, previewWindow);
-  auto numbered = PlotHistogramWithEllipses(
-    fitter->GetOutput(0), functions, options.PlotSize, /*numbered=*/true);
-  if (!WritePNG(ComposeContactSheet(numbered, rendering, entries),
-        options.OutputPrefix + "-components.png"))
+  if (!options.Replay.empty())
   {
-    return 1;
+    Explorer explorer(image, functions, fitter, options, /*offScreen=*/true);
+    if (!Replay(explorer, options.Replay))
+    {
+      return 1;
+    }
+    if (!WritePNG(Grab(explorer.Window), options.OutputPrefix + "-explorer.png"))
+    {
+      return 1;
+    }
+    jsonWriter->SetFileName((options.OutputPrefix + "-explorer-etf.json").c_str());
+    if (!jsonWriter->WriteSet(functions))
+    {
+      return 1;
+    }
+    std::cout << "wrote " << options.OutputPrefix << "-explorer-etf.json\n";
   }
-  if (HaveDisplay() && options.Window)
+  else if (HaveDisplay() && options.Window)
   {
-    scene.Interact();
+    Explorer explorer(image, functions, fitter, options, /*offScreen=*/false);
+    Interact(explorer, options.Record);
   }
   return 0;
 }

@@ -1,4 +1,5 @@
 set(classes
+  vtkETFExplorer
   vtkETFExplorerInteractorStyle
   vtkETFInteractiveSampling
   vtkETFPreviewStrip)
