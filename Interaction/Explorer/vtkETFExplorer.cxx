@@ -277,6 +277,14 @@ vtkRenderer* vtkETFExplorer::GetVolumeRenderer()
 {
   return this->Impl->VolumeRenderer;
 }
+vtkRenderer* vtkETFExplorer::GetEditorRenderer()
+{
+  return this->Impl->EditorRenderer;
+}
+vtkRenderer* vtkETFExplorer::GetStripRenderer()
+{
+  return this->Impl->StripRenderer;
+}
 vtkEllipsoidalGaussianVolumeMapper* vtkETFExplorer::GetMapper()
 {
   return this->Impl->Mapper;

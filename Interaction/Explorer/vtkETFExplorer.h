@@ -78,6 +78,9 @@ public:
   void ResetCamera();
 
   vtkRenderer* GetVolumeRenderer();
+  /** The renderers of the editor's and the strip's viewports. */
+  vtkRenderer* GetEditorRenderer();
+  vtkRenderer* GetStripRenderer();
   vtkEllipsoidalGaussianVolumeMapper* GetMapper();
   vtkVolume* GetVolume();
   vtkVolumeProperty* GetVolumeProperty();

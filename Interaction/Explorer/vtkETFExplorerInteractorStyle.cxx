@@ -27,7 +27,6 @@ public:
     return forwarder;
   }
   void UseInteractor(vtkRenderWindowInteractor* interactor) { this->Interactor = interactor; }
-  bool LastEventTaken() const { return this->Taken; }
   void OnSceneModified() override
   {
     if (this->Interactor)
@@ -38,26 +37,19 @@ public:
 
   // Calls one of vtkContextInteractorStyle's handlers (not overridden here,
   // so the virtual call lands there). It passes an event no item took to
-  // vtkInteractorStyle's handler, which for these events does nothing; a
-  // dirty scene after it means "taken".
-  void Handle(void (vtkContextInteractorStyle::*handler)())
-  {
-    this->Taken = false;
-    (this->*handler)();
-  }
+  // vtkInteractorStyle's handler, which for these events does nothing.
+  void Handle(void (vtkContextInteractorStyle::*handler)()) { (this->*handler)(); }
 
 protected:
   void RenderNow() override
   {
-    vtkContextScene* scene = this->GetScene();
-    this->Taken = scene && scene->GetDirty();
-    if (this->Taken && !this->ProcessingEvents && this->Interactor &&
-      this->Interactor->GetInitialized())
+    // The explorer style decides when to render (after the handler returns).
+    if (this->SceneTimerId > 0 && this->Interactor)
     {
-      this->Interactor->Render();
+      this->Interactor->DestroyTimer(this->SceneTimerId);
+      this->SceneTimerId = 0;
     }
   }
-  bool Taken = false;
 };
 } // namespace
 
@@ -111,8 +103,8 @@ vtkETFExplorerInteractorStyle::SceneEntry* vtkETFExplorerInteractorStyle::SceneA
   return nullptr;
 }
 
-bool vtkETFExplorerInteractorStyle::Forward(
-  SceneEntry& entry, void (vtkContextInteractorStyle::*handler)())
+void vtkETFExplorerInteractorStyle::Forward(
+  SceneEntry& entry, void (vtkContextInteractorStyle::*handler)(), bool render)
 {
   // A vtkContextActor paints in viewport pixels, origin at the viewport's
   // lower-left corner; the interactor reports window pixels.
@@ -129,7 +121,13 @@ bool vtkETFExplorerInteractorStyle::Forward(
   interactor->SetEventPosition(position);
   interactor->SetLastEventPosition(last);
   ++this->NumberOfSceneEvents;
-  return forwarder->LastEventTaken();
+  // Presses, drags, releases, the wheel and keys may edit the set, which the
+  // 3D view and the strip show: one frame. Hovering renders only what it
+  // changed in the scene.
+  if ((render || entry.Scene->GetDirty()) && interactor->GetInitialized())
+  {
+    interactor->Render();
+  }
 }
 
 void vtkETFExplorerInteractorStyle::OnMouseMove()
@@ -139,7 +137,7 @@ void vtkETFExplorerInteractorStyle::OnMouseMove()
   {
     if (SceneEntry* entry = this->SceneAtEvent())
     {
-      this->Forward(*entry, &vtkContextInteractorStyle::OnMouseMove);
+      this->Forward(*entry, &vtkContextInteractorStyle::OnMouseMove, this->Captured >= 0);
       return;
     }
   }
@@ -154,7 +152,7 @@ bool vtkETFExplorerInteractorStyle::ButtonDown(void (vtkContextInteractorStyle::
     return false;
   }
   this->Captured = static_cast<int>(entry - this->Scenes.data());
-  this->Forward(*entry, handler);
+  this->Forward(*entry, handler, true);
   return true;
 }
 
@@ -166,7 +164,7 @@ bool vtkETFExplorerInteractorStyle::ButtonUp(void (vtkContextInteractorStyle::*h
   }
   SceneEntry& entry = this->Scenes[this->Captured];
   this->Captured = -1;
-  this->Forward(entry, handler);
+  this->Forward(entry, handler, true);
   return true;
 }
 
@@ -203,47 +201,50 @@ void vtkETFExplorerInteractorStyle::OnRightButtonUp()
 void vtkETFExplorerInteractorStyle::OnMouseWheelForward()
 {
   if (SceneEntry* entry = this->SceneAtEvent())
-    this->Forward(*entry, &vtkContextInteractorStyle::OnMouseWheelForward);
+    this->Forward(*entry, &vtkContextInteractorStyle::OnMouseWheelForward, true);
   else
     this->Superclass::OnMouseWheelForward();
 }
 void vtkETFExplorerInteractorStyle::OnMouseWheelBackward()
 {
   if (SceneEntry* entry = this->SceneAtEvent())
-    this->Forward(*entry, &vtkContextInteractorStyle::OnMouseWheelBackward);
+    this->Forward(*entry, &vtkContextInteractorStyle::OnMouseWheelBackward, true);
   else
     this->Superclass::OnMouseWheelBackward();
 }
 
 void vtkETFExplorerInteractorStyle::OnKeyPress()
 {
-  this->KeyTaken = false;
+  this->KeyOverScene = false;
   if (SceneEntry* entry = this->SceneAtEvent())
   {
-    this->KeyTaken = this->Forward(*entry, &vtkContextInteractorStyle::OnKeyPress);
+    this->KeyOverScene = true;
+    this->Forward(*entry, &vtkContextInteractorStyle::OnKeyPress, true);
+    return;
   }
-  if (!this->KeyTaken)
-  {
-    this->Superclass::OnKeyPress();
-  }
+  this->Superclass::OnKeyPress();
 }
 
 void vtkETFExplorerInteractorStyle::OnKeyRelease()
 {
   if (SceneEntry* entry = this->SceneAtEvent())
   {
-    this->Forward(*entry, &vtkContextInteractorStyle::OnKeyRelease);
+    this->Forward(*entry, &vtkContextInteractorStyle::OnKeyRelease, false);
+    return;
   }
   this->Superclass::OnKeyRelease();
 }
 
 void vtkETFExplorerInteractorStyle::OnChar()
 {
-  // A key an editor item took must not also switch the 3D view (w, s, r, ...).
-  if (!this->KeyTaken)
+  // Over the editor or the strip, keys are theirs: the trackball's w, s, r,
+  // f, p, u, 3 must not also switch the 3D view; q and e still quit.
+  const char key = this->Interactor ? this->Interactor->GetKeyCode() : 0;
+  if (this->KeyOverScene && key != 'q' && key != 'Q' && key != 'e' && key != 'E')
   {
-    this->Superclass::OnChar();
+    return;
   }
+  this->Superclass::OnChar();
 }
 
 void vtkETFExplorerInteractorStyle::PrintSelf(ostream& os, vtkIndent indent)

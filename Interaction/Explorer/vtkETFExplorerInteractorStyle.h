@@ -11,9 +11,11 @@
  * where a vtkContextActor paints), keeps sending a drag to the scene it began
  * in until the button is released, and gives everything else to
  * vtkInteractorStyleTrackballCamera. Key presses go to the scene under the
- * mouse; if no item takes them (and always over the 3D view), the trackball
- * style's keys apply. After an event a scene marks dirty, the window is
- * rendered once (hovering renders nothing).
+ * mouse (the trackball's own keys then do nothing, but q and e still quit);
+ * over the 3D view the trackball style's keys apply. A press, a drag move, a
+ * release, the wheel or a key over a scene renders one frame (it may have
+ * edited the set the 3D view shows); hovering renders only when it changed
+ * the scene.
  */
 #ifndef vtkETFExplorerInteractorStyle_h
 #define vtkETFExplorerInteractorStyle_h
@@ -77,14 +79,15 @@ private:
   // The scene under the event position (or the one holding a drag), or nullptr.
   SceneEntry* SceneAtEvent();
   // Calls handler on entry's forwarder with the event position made
-  // relative to entry's viewport; returns whether a scene item took it.
-  bool Forward(SceneEntry& entry, void (vtkContextInteractorStyle::*handler)());
+  // relative to entry's viewport, then renders when render is true or the
+  // scene became dirty.
+  void Forward(SceneEntry& entry, void (vtkContextInteractorStyle::*handler)(), bool render);
   bool ButtonDown(void (vtkContextInteractorStyle::*handler)());
   bool ButtonUp(void (vtkContextInteractorStyle::*handler)());
 
   std::vector<SceneEntry> Scenes;
   int Captured = -1;      // index of the scene that holds a drag
-  bool KeyTaken = false;  // the last key press was taken by a scene
+  bool KeyOverScene = false; // the last key press went to a scene
 };
 
 #endif
