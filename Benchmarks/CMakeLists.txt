@@ -18,3 +18,14 @@ target_link_libraries(BenchmarkRendering PRIVATE
 # The image comparison shared with the tests.
 target_include_directories(BenchmarkRendering PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 vtk_module_autoinit(TARGETS BenchmarkRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# Interaction: drag frames vs a still frame in the explorer, thumbnail refresh
+# after one edit (BenchmarkInteraction.cxx). Needs an X display (xvfb-run).
+add_executable(BenchmarkInteraction BenchmarkInteraction.cxx)
+target_link_libraries(BenchmarkInteraction PRIVATE
+  vtketf::ETFInteractionExplorer vtketf::ETFInteractionEditor vtketf::ETFIOVolume
+  vtketf::ETFIOJSON vtketf::ETFFiltersMixture vtketf::ETFRenderingVolume
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI VTK::RenderingContextOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkInteraction MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
+  VTK::RenderingFreeType VTK::InteractionStyle)
