@@ -57,3 +57,12 @@ add_test(NAME Apps.MainJob
     -DINPUT=${VTKETF_DATA_DIR}/engine_ct.nhdr -DPREFIX=${VTKETF_TEST_OUTPUT_DIR}/mainjob-engine
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Apps/RunMainJob.cmake")
 set_tests_properties(Apps.MainJob PROPERTIES LABELS "Apps")
+
+# The explorer replaying the recorded Fig. 7 session on the tooth, headless.
+add_test(NAME Apps.ExplorerReplay
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:etf-explore>
+    -DINPUT=${VTKETF_DATA_DIR}/tooth_ct.nhdr
+    -DLOG=${PROJECT_SOURCE_DIR}/Documentation/images/tooth-fig7.log
+    -DPREFIX=${VTKETF_TEST_OUTPUT_DIR}/explorer-replay-tooth
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Apps/RunExplorerReplay.cmake")
+set_tests_properties(Apps.ExplorerReplay PROPERTIES LABELS "Apps;explorer" TIMEOUT 900)
