@@ -30,7 +30,9 @@ set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
   RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
   jsoncpp
-  CommonTransforms RenderingContext2D)
+  CommonTransforms RenderingContext2D
+  # IO/Volume (every volume format) and Interaction/Explorer (Context2D items)
+  IOImage IOLegacy IOXML InteractionStyle RenderingContextOpenGL2 ViewsContext2D)
 # What the modules themselves need (vtketf-config.cmake asks for these).
 set(vtketf_vtk_module_components ${vtketf_vtk_components})
 if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
@@ -79,7 +81,9 @@ set(vtketf_module_dirs
   Filters/Mixture
   Rendering/Volume
   Rendering/Reference
-  Interaction/Editor)
+  Interaction/Editor
+  IO/Volume
+  Interaction/Explorer)
 if (VTKETF_BUILD_HEADLESS)
   list(APPEND vtketf_module_dirs Rendering/Headless)
 endif ()

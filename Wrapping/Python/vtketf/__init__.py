@@ -28,6 +28,9 @@ from .vtketfFiltersMixture import *  # noqa: F401,F403
 from .vtketfRenderingVolume import *  # noqa: F401,F403
 from .vtketfRenderingReference import *  # noqa: F401,F403
 from .vtketfInteractionEditor import *  # noqa: F401,F403
+from .vtketfIOVolume import *  # noqa: F401,F403
+import vtkmodules.vtkInteractionStyle  # noqa: F401 (the explorer's interactor style)
+from .vtketfInteractionExplorer import *  # noqa: F401,F403
 from .arrays import etf_arrays  # noqa: F401
 
 try:

@@ -1,0 +1,8 @@
+set(classes
+  vtkETFExplorer
+  vtkETFExplorerInteractorStyle
+  vtkETFInteractiveSampling
+  vtkETFPreviewStrip)
+
+vtk_module_add_module(vtketf::ETFInteractionExplorer
+  CLASSES ${classes})
