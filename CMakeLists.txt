@@ -28,7 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Every module linked anywhere in the project must be listed here.
 set(vtketf_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
-  RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
+  ParallelCore RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume RenderingVolumeOpenGL2
   jsoncpp)
 # What the modules themselves need (vtketf-config.cmake asks for these).
 set(vtketf_vtk_module_components ${vtketf_vtk_components})
@@ -75,6 +75,7 @@ set(vtketf_module_dirs
   IO/JSON
   Filters/Histogram
   Filters/Mixture
+  Filters/Parallel
   Rendering/Volume
   Rendering/Reference)
 if (VTKETF_BUILD_HEADLESS)

@@ -49,15 +49,44 @@ HistogramStage::HistogramStage(vtkAlgorithm* owner)
   , Relay(vtkSmartPointer<MessageRelay>::New())
   , InputCopy(vtkSmartPointer<vtkImageData>::New())
 {
-  this->Histogram->SetInputData(this->InputCopy);
   this->Relay->Owner = owner;
   this->Relay->Errors = &this->Errors;
   this->Relay->Warnings = &this->Warnings;
+  this->Attach();
+}
+
+void HistogramStage::Attach()
+{
+  this->Histogram->SetInputData(this->InputCopy);
   for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent, vtkCommand::ProgressEvent })
   {
     this->Histogram->AddObserver(event, this->Relay);
   }
   this->Histogram->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Relay);
+}
+
+void HistogramStage::SetHistogram(vtkETFFeatureHistogram* histogram)
+{
+  vtkETFFeatureHistogram* old = this->Histogram;
+  histogram->SetFeatureSpace(old->GetFeatureSpace());
+  histogram->SetNumberOfBins(old->GetNumberOfBins());
+  for (int a = 0; a < 2; ++a)
+  {
+    if (old->GetAutomaticRange(a))
+    {
+      histogram->SetAutomaticRange(a, true);
+    }
+    else
+    {
+      histogram->SetRange(a, old->GetRange(a)[0], old->GetRange(a)[1]);
+    }
+  }
+  old->RemoveObserver(this->Relay);
+  old->GetExecutive()->RemoveObserver(this->Relay);
+  this->Histogram = histogram;
+  this->Attach();
+  this->ArrayInformationTime = 0; // forward the array choice again
+  this->SamplesTime = 0;
 }
 
 HistogramStage::~HistogramStage() = default;

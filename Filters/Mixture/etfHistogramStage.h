@@ -35,6 +35,8 @@ public:
   HistogramStage& operator=(const HistogramStage&) = delete;
 
   vtkETFFeatureHistogram* GetHistogram() const { return this->Histogram; }
+  /// Replaces the histogram filter (its settings copied from the current one).
+  void SetHistogram(vtkETFFeatureHistogram* histogram);
 
   /// Brings the histogram up to date with input (arrays chosen by
   /// arrayInformation, the owner's input array 0). False when it failed;
@@ -47,6 +49,8 @@ public:
   const etf::WeightedSamples& GetSamples() const { return this->Samples; }
 
 private:
+  void Attach();
+
   vtkSmartPointer<vtkETFFeatureHistogram> Histogram;
   vtkSmartPointer<MessageRelay> Relay;
   vtkSmartPointer<vtkImageData> InputCopy;

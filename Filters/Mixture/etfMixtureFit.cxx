@@ -340,15 +340,21 @@ double SmallestExtent(vtkImageData* image)
   {
     return 0.0;
   }
-  int dims[3];
+  int extent[6];
   double spacing[3];
-  image->GetDimensions(dims);
+  image->GetExtent(extent);
   image->GetSpacing(spacing);
+  return SmallestExtent(extent, spacing);
+}
+
+double SmallestExtent(const int extent[6], const double spacing[3])
+{
   double smallest = 0.0;
   for (int a = 0; a < 3; ++a)
   {
-    const double side = (dims[a] - 1) * std::abs(spacing[a]);
-    if (dims[a] > 1 && side > 0.0 && (smallest == 0.0 || side < smallest))
+    const int points = extent[2 * a + 1] - extent[2 * a] + 1;
+    const double side = (points - 1) * std::abs(spacing[a]);
+    if (points > 1 && side > 0.0 && (smallest == 0.0 || side < smallest))
     {
       smallest = side;
     }

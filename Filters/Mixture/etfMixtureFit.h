@@ -79,6 +79,10 @@ double MeanVoxelSize(vtkImageData* image);
 /// The smallest side of an image's box in world units, over the axes with
 /// more than one point (0 for a single point or no image).
 double SmallestExtent(vtkImageData* image);
+/// The same for the box of an extent with a spacing (e.g. the pipeline's
+/// WHOLE_EXTENT, so that every piece of a distributed volume gets the value
+/// of the whole volume).
+double SmallestExtent(const int extent[6], const double spacing[3]);
 
 /// Peak opacities and hidden background of the unlocked ETFs of set (which
 /// holds mixture) by etf::SuggestOpacities, with the test ray at the most

@@ -65,6 +65,22 @@ vtkGMMHistogramFilter::vtkGMMHistogramFilter()
 
 vtkGMMHistogramFilter::~vtkGMMHistogramFilter() = default;
 
+void vtkGMMHistogramFilter::SetHistogramFilter(vtkETFFeatureHistogram* histogram)
+{
+  if (!histogram || histogram == this->Impl->Histogram)
+  {
+    return;
+  }
+  this->Impl->Stage.SetHistogram(histogram);
+  this->Impl->Histogram = histogram;
+  this->Modified();
+}
+
+vtkETFFeatureHistogram* vtkGMMHistogramFilter::GetHistogramFilter()
+{
+  return this->Impl->Histogram;
+}
+
 namespace
 {
 // Forwards a histogram setter and bumps this filter's MTime only on a change.
@@ -450,11 +466,22 @@ int vtkGMMHistogramFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The histogram needs the whole volume, whatever piece of it is asked for.
+  // Where the pipeline distributes pieces anyway (ParaView under MPI gives
+  // each rank its piece whatever extent is asked for), the gradient needs
+  // one ghost level beyond the piece (vtkPGMMHistogramFilter counts each
+  // point once and reduces the histogram over the pieces).
   vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
   if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
       inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  if (inInfo)
+  {
+    const int ghosts = inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      ? inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      : 0;
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 1);
   }
   return 1;
 }
@@ -490,7 +517,20 @@ int vtkGMMHistogramFilter::RequestData(
   {
     return 0;
   }
-  this->Impl->SmallestExtent = etf_filters::SmallestExtent(input);
+  // The test ray of the opacity suggestions crosses the whole volume, not
+  // this piece of it (under MPI each rank has a piece; all must fit alike).
+  vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    double spacing[3];
+    input->GetSpacing(spacing);
+    this->Impl->SmallestExtent = etf_filters::SmallestExtent(
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), spacing);
+  }
+  else
+  {
+    this->Impl->SmallestExtent = etf_filters::SmallestExtent(input);
+  }
   this->Impl->VoxelSize = etf_filters::MeanVoxelSize(input);
   if (this->FitMixture)
   {

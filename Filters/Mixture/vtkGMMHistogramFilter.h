@@ -73,6 +73,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkAlgorithmOutput;
+class vtkETFFeatureHistogram;
 class vtkEllipsoidalGaussianTransferFunction;
 class vtkTable;
 namespace etf
@@ -338,6 +339,16 @@ public:
 protected:
   vtkGMMHistogramFilter();
   ~vtkGMMHistogramFilter() override;
+
+  /**
+   * For a distributed subclass (vtkPGMMHistogramFilter): replaces the
+   * internal histogram filter with a subclass of vtkETFFeatureHistogram
+   * (e.g. one that reduces over MPI ranks); the current histogram settings
+   * (feature space, bins, ranges) are copied into it. Null is ignored.
+   */
+  void SetHistogramFilter(vtkETFFeatureHistogram* histogram);
+  /** The internal histogram filter (never null). */
+  vtkETFFeatureHistogram* GetHistogramFilter();
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   virtual int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);

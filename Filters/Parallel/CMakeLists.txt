@@ -1,0 +1,6 @@
+set(classes
+  vtkPETFFeatureHistogram
+  vtkPGMMHistogramFilter)
+
+vtk_module_add_module(vtketf::ETFFiltersParallel
+  CLASSES ${classes})

@@ -1,0 +1,54 @@
+#include "vtkPGMMHistogramFilter.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPETFFeatureHistogram.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+vtkStandardNewMacro(vtkPGMMHistogramFilter);
+
+vtkPGMMHistogramFilter::vtkPGMMHistogramFilter()
+{
+  vtkNew<vtkPETFFeatureHistogram> histogram;
+  this->ParallelHistogram = histogram; // owned by the superclass from here on
+  this->SetHistogramFilter(histogram);
+}
+
+vtkPGMMHistogramFilter::~vtkPGMMHistogramFilter() = default;
+
+void vtkPGMMHistogramFilter::SetController(vtkMultiProcessController* controller)
+{
+  if (controller != this->ParallelHistogram->GetController())
+  {
+    this->ParallelHistogram->SetController(controller);
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkPGMMHistogramFilter::GetController()
+{
+  return this->ParallelHistogram->GetController();
+}
+
+int vtkPGMMHistogramFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The internal histogram gets the piece as a data object: tell it which
+  // extent is the whole volume's (it decides whose the shared planes are).
+  vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    this->ParallelHistogram->SetGlobalExtent(inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+void vtkPGMMHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->GetController() << "\n";
+}
