@@ -24,6 +24,22 @@ option(VTKETF_BUILD_APPS "Build etf-explore and the benchmarks" ON)
 option(VTKETF_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The ParaView plugin (Plugin/, Documentation/paraview.md): the same modules
+# built a second time, against ParaView's VTK 9.2, in a build directory of
+# their own (Scripts/install-paraview.sh prepares ParaView_DIR). ParaView's
+# plugin macros scan and build the modules, so the standalone module build,
+# its Python wrapping, the apps and the module tests below are skipped.
+option(VTKETF_BUILD_PARAVIEW_PLUGIN
+  "Build the ParaView plugin against ParaView's VTK (instead of the system-VTK build)" OFF)
+if (VTKETF_BUILD_PARAVIEW_PLUGIN)
+  if (VTKETF_BUILD_TESTING)
+    include(CTest) # here: ctest reads the tests from the top build folder
+  endif ()
+  add_subdirectory(Core)
+  add_subdirectory(Plugin)
+  return ()
+endif ()
 # An explicit component list: without one, Debian's VTK fails on Qt5 files.
 # Every module linked anywhere in the project must be listed here.
 set(vtketf_vtk_components

@@ -1,0 +1,66 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="EllipsoidalGaussianVolumeRepresentation"
+                         class="vtkEllipsoidalGaussianVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation>
+        The image volume representation with the ellipsoidal Gaussian
+        transfer function ray caster (vtkEllipsoidalGaussianVolumeMapper).
+      </Documentation>
+      <StringVectorProperty name="ETFSet" label="ETF Set"
+                            command="SetTransferFunctionJSON" number_of_elements="1" default_values="">
+        <Hints>
+          <Widget type="multi_line"/>
+        </Hints>
+        <Documentation>
+          The ETF set as JSON text (schema v2): the TransferFunctionJSON of a
+          Gaussian Mixture Histogram filter, edited or not. Saved in state files.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="IntegrationMode" label="Integration Mode"
+                         command="SetIntegrationMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Analytic"/>
+          <Entry value="1" text="Numerical"/>
+          <Entry value="2" text="Point Sampled"/>
+        </EnumerationDomain>
+        <Documentation>Analytic: exact segment integral (erf); Numerical: tabulated erf; Point Sampled: the ETF sum at each sample.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ETFSampleDistance" label="Sample Distance"
+                            command="SetSampleDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance between ray samples in world units; 0: from the image spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EmptySpaceSkipping" label="Empty Space Skipping"
+                         command="SetEmptySpaceSkipping" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Skip blocks no visible ETF reaches (bounded optical depth error).</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="EllipsoidalGaussianVolumeRepresentation"
+                          text="Ellipsoidal Gaussian Volume"/>
+      <SubProxy>
+        <Proxy name="EllipsoidalGaussianVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="EllipsoidalGaussianVolumeRepresentation"/>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Ellipsoidal Gaussian Volume">
+            <Property name="ETFSet"/>
+            <Property name="IntegrationMode"/>
+            <Property name="ETFSampleDistance"/>
+            <Property name="EmptySpaceSkipping"/>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

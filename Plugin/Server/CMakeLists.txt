@@ -1,0 +1,6 @@
+set(classes
+  vtkEllipsoidalGaussianVolumeRepresentation
+  vtkPVGMMHistogramFilter)
+
+vtk_module_add_module(vtketf::ETFParaViewServer
+  CLASSES ${classes})
