@@ -6,7 +6,7 @@
 set -euo pipefail
 fifo=$(mktemp -u)
 mkfifo "$fifo"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -noreset -nolisten tcp 3>"$fifo" 2>/dev/null &
+Xvfb -displayfd 3 -screen 0 ${XVFB_SCREEN:-1280x1024x24} -noreset -nolisten tcp 3>"$fifo" 2>/dev/null &
 xvfb=$!
 read -r display <"$fifo"
 rm -f "$fifo"
