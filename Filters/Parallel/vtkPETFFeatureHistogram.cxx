@@ -74,7 +74,8 @@ void vtkPETFFeatureHistogram::ComputeOwnedExtent(vtkImageData* piece, const int 
       owned[2 * a + 1] = hi[a];
     }
   }
-  // The plane two pieces share belongs to the lower one.
+  // The plane two pieces share belongs to the upper one (it is the lower
+  // one's last plane and the upper one's first).
   for (int a = 0; a < 3; ++a)
   {
     if (owned[2 * a] <= owned[2 * a + 1] && owned[2 * a + 1] < wholeExtent[2 * a + 1])

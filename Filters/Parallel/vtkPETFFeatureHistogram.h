@@ -10,7 +10,7 @@
  * - each point is binned by exactly one piece: points flagged
  *   vtkDataSetAttributes::DUPLICATEPOINT in vtkGhostType (the ghost layer)
  *   are left out, and of the point plane that adjacent pieces of an image
- *   share (their extents overlap by one point), the piece below keeps it:
+ *   share (their extents overlap by one point), the piece above keeps it:
  *   a piece's upper non-ghost plane is dropped unless it is the whole
  *   extent's last (the owned extent, vtkETFFeatureHistogram::OwnedExtent);
  * - the automatic ranges are reduced (MIN / MAX, exact) before binning, so
