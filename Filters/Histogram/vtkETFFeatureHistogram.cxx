@@ -17,6 +17,8 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "FeatureHistogram.h"
+#include "GradientMagnitudeField.h"
+#include "vtkETFFeatureHistogramSources.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,61 +35,6 @@ static_assert((vtkDataSetAttributes::DUPLICATEPOINT | vtkDataSetAttributes::HIDD
 
 namespace
 {
-// Any two arrays / components (or tuple magnitudes); datasets in this mode are
-// small, so the virtual GetComponent is good enough.
-struct TwoFieldSource
-{
-  vtkDataArray* Arrays[2];
-  int Components[2];
-  int GridDims[3];
-  int Dims[3]; // of Owned
-  etf::PointBox Owned;
-  etf::PointFilter Filter;
-
-  static double FeatureOf(vtkDataArray* array, int component, vtkIdType id)
-  {
-    if (component >= 0)
-    {
-      return array->GetComponent(id, component);
-    }
-    double sum = 0.0;
-    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-    {
-      const double v = array->GetComponent(id, c);
-      sum += v * v;
-    }
-    return std::sqrt(sum);
-  }
-
-  template <typename Visit>
-  void VisitRow(int j, int k, Visit&& visit) const
-  {
-    etf::VisitBoxRow(this->Owned, this->GridDims, this->Filter, j, k,
-      [this](int gj, int gk, int i0, int i1, auto&& v) {
-        const vtkIdType row =
-          static_cast<vtkIdType>(this->GridDims[0]) * (gj + static_cast<vtkIdType>(this->GridDims[1]) * gk);
-        for (int i = i0; i < i1; ++i)
-        {
-          const double f0 = FeatureOf(this->Arrays[0], this->Components[0], row + i);
-          const double f1 = FeatureOf(this->Arrays[1], this->Components[1], row + i);
-          v(f0, f1, std::isfinite(f0) && std::isfinite(f1));
-        }
-      },
-      visit);
-  }
-};
-
-// A piece without points: its (empty) range and counts still go through
-// the reduction hooks, so that every piece of a distributed run takes part.
-struct EmptySource
-{
-  int Dims[3] = { 0, 0, 0 };
-  template <typename Visit>
-  void VisitRow(int, int, Visit&&) const
-  {
-  }
-};
-
 const char* ArrayName(vtkDataArray* array)
 {
   return array->GetName() ? array->GetName() : "(unnamed)";
@@ -184,6 +131,53 @@ struct vtkETFFeatureHistogram::Internals
       static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
   }
 
+  // VALUE_GRADIENT_MAGNITUDE. KeepFeatures on: the gradient once into the
+  // kept field (or the field reused), with the range; the counts from it.
+  // Off: the range with the gradient row by row (skipped when both ranges
+  // are given), the counts with the gradient again row by row: nothing large
+  // is allocated. Both give the same bits.
+  template <typename T>
+  static bool RunValueGradient(
+    vtkETFFeatureHistogram* self, const etf::ValueGradientSource<T>& src, const FeatureCache::Key& key, Result& r)
+  {
+    const etf::SlabPartition slabs =
+      etf::MakeSlabPartition(src.Dims[2], static_cast<std::int64_t>(src.Dims[0]) * src.Dims[1]);
+    FeatureCache& cache = *self->Cache;
+    const bool automatic = self->AutomaticRange[0] || self->AutomaticRange[1];
+    etf::FeatureRange range;
+    if (self->KeepFeatures)
+    {
+      self->ReusedFeatures = cache.Valid && cache.Computed == key;
+      if (!self->ReusedFeatures)
+      {
+        cache.Valid = false;
+        etf::ComputeGradientMagnitudes(src, slabs, cache.Field, ParallelFor);
+        cache.Computed = key;
+        cache.Valid = true;
+      }
+      range = cache.Field.Range; // the hook may change its copy
+    }
+    else
+    {
+      cache.Release();
+      if (automatic)
+      {
+        range = etf::ComputeGradientMagnitudeRange(src, slabs, ParallelFor);
+      }
+    }
+    self->UpdateProgress(0.4);
+    if (!LayOutAxes(self, range, automatic, r))
+    {
+      return false;
+    }
+    const std::size_t bins = static_cast<std::size_t>(r.Axes[0].Bins) * r.Axes[1].Bins;
+    const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
+    etf::ComputeFieldHistogram(src, self->KeepFeatures ? &cache.Field : nullptr, slabs, r.Axes, tables, r.Table,
+      ParallelFor, [self](double done) { self->UpdateProgress(0.4 + 0.6 * done); });
+    return self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
+      static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+  }
+
   // The value array of VALUE_GRADIENT_MAGNITUDE, checked; nullptr after an error.
   static vtkDataArray* ValueArray(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector)
   {
@@ -230,12 +224,29 @@ struct vtkETFFeatureHistogram::Internals
     input->GetSpacing(spacing);
     const int nc = values->GetNumberOfComponents();
     const int c = self->FeatureSpace->GetArrayComponent(0);
+    FeatureCache::Key key;
+    key.Data = values->GetVoidPointer(0);
+    key.DataTime = values->GetMTime();
+    key.DataType = values->GetDataType();
+    key.Components = nc;
+    key.Component = c;
+    std::copy_n(dims, 3, key.GridDims);
+    std::copy_n(spacing, 3, key.Spacing);
+    std::copy_n(r.Owned.Begin, 3, key.OwnedBegin);
+    std::copy_n(r.Owned.End, 3, key.OwnedEnd);
+    if (r.Filter.Active())
+    {
+      vtkDataArray* ghosts = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+      key.Flags = r.Filter.Flags;
+      key.FlagsTime = ghosts ? ghosts->GetMTime() : 0;
+      key.Mask = r.Filter.Mask;
+    }
     switch (values->GetDataType())
     {
-      vtkTemplateMacro(return Run(self,
+      vtkTemplateMacro(return RunValueGradient(self,
         etf::ValueGradientSource<VTK_TT>(
           static_cast<const VTK_TT*>(values->GetVoidPointer(0)), nc, c, dims, spacing, r.Owned, r.Filter),
-        r));
+        key, r));
     }
     vtkErrorWithObjectMacro(self, "Unsupported value array type " << values->GetDataTypeAsString() << ".");
     return false;
@@ -243,7 +254,7 @@ struct vtkETFFeatureHistogram::Internals
 
   static bool TwoFields(vtkETFFeatureHistogram* self, vtkImageData* input, Result& r)
   {
-    TwoFieldSource src;
+    vtketf_histogram::TwoFieldSource src;
     input->GetDimensions(src.GridDims);
     src.Owned = r.Owned;
     src.Filter = r.Filter;
@@ -323,7 +334,7 @@ struct vtkETFFeatureHistogram::Internals
     if (r.EmptyPiece)
     {
       ResolveFeatureSpace(self, nullptr, r.Space);
-      return Run(self, EmptySource(), r);
+      return Run(self, vtketf_histogram::EmptySource(), r);
     }
     if (self->FeatureSpace->GetMode() == vtkETFFeatureSpace::TWO_FIELDS)
     {
@@ -404,6 +415,7 @@ struct vtkETFFeatureHistogram::Internals
 vtkETFFeatureHistogram::vtkETFFeatureHistogram()
   : FeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
   , UsedFeatureSpace(vtkSmartPointer<vtkETFFeatureSpace>::New())
+  , Cache(new FeatureCache)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
@@ -531,6 +543,29 @@ void vtkETFFeatureHistogram::SetGhostPointMask(int mask)
   }
 }
 
+void vtkETFFeatureHistogram::SetKeepFeatures(bool keep)
+{
+  if (this->KeepFeatures != keep)
+  {
+    this->KeepFeatures = keep;
+    if (!keep)
+    {
+      this->Cache->Release();
+    }
+    this->Modified();
+  }
+}
+
+void vtkETFFeatureHistogram::ReleaseFeatures()
+{
+  this->Cache->Release();
+}
+
+vtkIdType vtkETFFeatureHistogram::GetKeptFeatureBytes()
+{
+  return static_cast<vtkIdType>(this->Cache->Field.Bytes());
+}
+
 vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
@@ -609,6 +644,7 @@ int vtkETFFeatureHistogram::RequestData(
   image->Initialize();
   samples->Initialize();
   this->NumberOfSkippedVoxels = this->NumberOfOutOfRangeVoxels = this->NumberOfNonEmptyBins = 0;
+  this->ReusedFeatures = false;
   if (!input)
   {
     vtkErrorMacro("No input image.");
@@ -692,6 +728,9 @@ void vtkETFFeatureHistogram::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OwnedExtent: " << this->OwnedExtent[0] << " " << this->OwnedExtent[1] << " " << this->OwnedExtent[2]
      << " " << this->OwnedExtent[3] << " " << this->OwnedExtent[4] << " " << this->OwnedExtent[5] << "\n";
   os << indent << "GhostPointMask: " << this->GhostPointMask << "\n";
+  os << indent << "KeepFeatures: " << (this->KeepFeatures ? "On" : "Off") << " (" << this->Cache->Field.Bytes()
+     << " bytes kept)\n";
+  os << indent << "ReusedFeatures: " << (this->ReusedFeatures ? "yes" : "no") << "\n";
   os << indent << "BinWidths: " << this->BinWidths[0] << " " << this->BinWidths[1] << "\n";
   os << indent << "NumberOfSkippedVoxels: " << this->NumberOfSkippedVoxels << "\n";
   os << indent << "NumberOfOutOfRangeVoxels: " << this->NumberOfOutOfRangeVoxels << "\n";

@@ -174,6 +174,28 @@ public:
   /** The vtkGhostType bits that leave a point out. */
   vtkGetMacro(GhostPointMask, int);
 
+  /**
+   * VALUE_GRADIENT_MAGNITUDE, KeepFeatures on: the gradient magnitude of each
+   * binned point is computed once, stored (8 bytes a point) and kept after
+   * the execution; an execution on the same input (same value array and
+   * MTime, spacing, component, owned extent and ghost flags; only the bins
+   * or the ranges changed) bins the stored values without computing the
+   * gradient, as a user re-binning does. Off (initially): nothing large is
+   * allocated; the gradient is computed row by row for the range and again
+   * for the counts (the first touch of fresh memory can cost more than the
+   * second gradient pass; see Documentation/feature-space.md). The outputs
+   * are the same bit for bit either way.
+   */
+  void SetKeepFeatures(bool keep);
+  /** Whether the gradient magnitudes are kept between executions. */
+  vtkGetMacro(KeepFeatures, bool);
+  /** Free the kept gradient magnitudes now (the next execution recomputes them). */
+  void ReleaseFeatures();
+  /** Bytes of gradient magnitudes kept (0 when none). */
+  vtkIdType GetKeptFeatureBytes();
+  /** Whether the last execution binned kept gradient magnitudes instead of computing them. */
+  vtkGetMacro(ReusedFeatures, bool);
+
   /** The weighted samples of port 1. */
   vtkTable* GetSamplesOutput();
 
@@ -219,6 +241,8 @@ protected:
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   bool UseOwnedExtent = false;
   int GhostPointMask = 3; // vtkDataSetAttributes::DUPLICATEPOINT | HIDDENPOINT
+  bool KeepFeatures = false;
+  bool ReusedFeatures = false;
   vtkSmartPointer<vtkETFFeatureSpace> FeatureSpace;
   vtkSmartPointer<vtkETFFeatureSpace> UsedFeatureSpace;
 
@@ -227,6 +251,8 @@ private:
   void operator=(const vtkETFFeatureHistogram&) = delete;
 
   struct Internals;
+  struct FeatureCache;
+  std::unique_ptr<FeatureCache> Cache;
 };
 
 #endif
