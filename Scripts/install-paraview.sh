@@ -50,6 +50,7 @@ $sudo mkdir -p "$prefix"
 $sudo chown "$(id -u):$(id -g)" "$prefix"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+chmod 777 "$work" # apt-get download runs as _apt, which must write there
 (cd "$work" && apt-get download -qq "python3-paraview=$pv_version")
 rm -rf "$prefix/usr"
 dpkg-deb -x "$work"/python3-paraview_*.deb "$prefix"
