@@ -515,8 +515,11 @@ void TestFiles(const std::string& tempDir)
     const long grown = MaximumResidentKiB() - memoryBefore;
     ETF_CHECK(errors->GetErrors() == before + 1);
     ETF_CHECK(BitwiseEqual(Snapshot(tf), reference) && tf->GetMTime() == mtime);
-    // Bounded: 16 MiB read at most, then refused (it grew to 3.7 GB in 20 s before).
-    ETF_CHECK(t < 2.0 && grown < 100 * 1024);
+    // Bounded: 16 MiB read at most, then refused (it grew to 3.7 GB in 20 s
+    // before). Memory is the real bound; the time limit only catches a read
+    // that never stops, loose enough for a loaded machine (2 s flaked at a
+    // load average of 12).
+    ETF_CHECK(t < 30.0 && grown < 100 * 1024);
     std::cout << "file '" << name << "': " << reader->GetLastError() << " (" << t << " s, +"
               << grown / 1024 << " MiB)\n";
   }
