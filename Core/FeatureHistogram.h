@@ -239,21 +239,21 @@ FeatureRange ComputeFeatureRange(const Source& src, const SlabPartition& slabs, 
   return range;
 }
 
-/// The count step: slabs binned `tables` at a time (one table each, in
-/// parallel), then added into result in slab order, so the sums do not depend
-/// on tables, on the threads or on the order the slabs ran in. progress(f)
-/// is called after each group with the fraction done. May throw
-/// std::bad_alloc (allocation only, never inside parallelFor).
-template <typename Source, typename ParallelFor, typename Progress>
-void ComputeHistogram(const Source& src, const SlabPartition& slabs, const HistogramAxis axes[2], int tables,
-  HistogramTable& result, ParallelFor&& parallelFor, Progress&& progress)
+/// The slab-ordered driver of ComputeHistogram and ComputeFieldHistogram:
+/// runs binSlabs(s0, s1, tableOf) on groups of `tables` slabs in parallel,
+/// each slab s binning into its own table tableOf(s), then adds the group's
+/// tables into result in slab order, so the sums do not depend on the thread
+/// count. May throw std::bad_alloc (allocation only, never inside parallelFor).
+template <typename ParallelFor, typename Progress, typename BinSlabs>
+void ForEachSlabGroup(const int dims[3], const SlabPartition& slabs, const HistogramAxis axes[2], int tables,
+  HistogramTable& result, ParallelFor&& parallelFor, Progress&& progress, BinSlabs&& binSlabs)
 {
   const std::size_t bins = static_cast<std::size_t>(axes[0].Bins) * axes[1].Bins;
   std::size_t slabVoxels = 0;
   for (int s = 0; s < slabs.Slabs; ++s)
   {
     const std::size_t slices = static_cast<std::size_t>(slabs.End(s) - slabs.Begin(s));
-    slabVoxels = std::max(slabVoxels, slices * src.Dims[0] * src.Dims[1]);
+    slabVoxels = std::max(slabVoxels, slices * dims[0] * dims[1]);
   }
   result.Allocate(bins, 0);
   std::vector<HistogramTable> slots(static_cast<std::size_t>(std::max(1, tables)));
@@ -265,18 +265,32 @@ void ComputeHistogram(const Source& src, const SlabPartition& slabs, const Histo
   for (int first = 0; first < slabs.Slabs; first += group)
   {
     const int last = std::min(slabs.Slabs, first + group);
-    parallelFor(first, last, [&](int s0, int s1) {
-      for (int s = s0; s < s1; ++s)
-      {
-        AccumulateHistogram(src, slabs.Begin(s), slabs.End(s), axes, slots[s - first]);
-      }
-    });
+    const auto tableOf = [&slots, first](int s) -> HistogramTable& { return slots[s - first]; };
+    parallelFor(first, last, [&](int s0, int s1) { binSlabs(s0, s1, tableOf); });
     for (int s = first; s < last; ++s)
     {
       result.MergeAndClear(slots[s - first]);
     }
     progress(static_cast<double>(last) / slabs.Slabs);
   }
+}
+
+/// The count step: slabs binned `tables` at a time (one table each, in
+/// parallel), then added into result in slab order, so the sums do not depend
+/// on tables, on the threads or on the order the slabs ran in. progress(f)
+/// is called after each group with the fraction done. May throw
+/// std::bad_alloc (allocation only, never inside parallelFor).
+template <typename Source, typename ParallelFor, typename Progress>
+void ComputeHistogram(const Source& src, const SlabPartition& slabs, const HistogramAxis axes[2], int tables,
+  HistogramTable& result, ParallelFor&& parallelFor, Progress&& progress)
+{
+  ForEachSlabGroup(src.Dims, slabs, axes, tables, result, parallelFor, progress,
+    [&](int s0, int s1, const auto& tableOf) {
+      for (int s = s0; s < s1; ++s)
+      {
+        AccumulateHistogram(src, slabs.Begin(s), slabs.End(s), axes, tableOf(s));
+      }
+    });
 }
 
 /// The points a piece owns and bins: the index box [Begin, End) of a grid.

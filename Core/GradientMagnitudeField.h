@@ -416,37 +416,15 @@ void ComputeFieldHistogram(const ValueGradientSource<T>& src, const GradientMagn
   const SlabPartition& slabs, const HistogramAxis axes[2], int tables, HistogramTable& result, ParallelFor&& parallelFor,
   Progress&& progress)
 {
-  const std::size_t bins = static_cast<std::size_t>(axes[0].Bins) * axes[1].Bins;
-  std::size_t slabVoxels = 0;
-  for (int s = 0; s < slabs.Slabs; ++s)
-  {
-    const std::size_t slices = static_cast<std::size_t>(slabs.End(s) - slabs.Begin(s));
-    slabVoxels = std::max(slabVoxels, slices * src.Dims[0] * src.Dims[1]);
-  }
-  result.Allocate(bins, 0);
-  std::vector<HistogramTable> slots(static_cast<std::size_t>(std::max(1, tables)));
-  for (HistogramTable& t : slots)
-  {
-    t.Allocate(bins, slabVoxels);
-  }
-  const int group = static_cast<int>(slots.size());
-  for (int first = 0; first < slabs.Slabs; first += group)
-  {
-    const int last = std::min(slabs.Slabs, first + group);
-    parallelFor(first, last, [&](int s0, int s1) {
+  ForEachSlabGroup(src.Dims, slabs, axes, tables, result, parallelFor, progress,
+    [&](int s0, int s1, const auto& tableOf) {
       std::vector<int> codes;  // one row's codes
       std::vector<double> row; // one row's magnitudes, without a field
       for (int s = s0; s < s1; ++s)
       {
-        AccumulateFieldHistogram(src, field, slabs.Begin(s), slabs.End(s), axes, slots[s - first], codes, row);
+        AccumulateFieldHistogram(src, field, slabs.Begin(s), slabs.End(s), axes, tableOf(s), codes, row);
       }
     });
-    for (int s = first; s < last; ++s)
-    {
-      result.MergeAndClear(slots[s - first]);
-    }
-    progress(static_cast<double>(last) / slabs.Slabs);
-  }
 }
 
 } // namespace etf
