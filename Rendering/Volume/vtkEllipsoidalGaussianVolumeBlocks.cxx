@@ -195,7 +195,13 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
 {
   std::fill(this->Words.begin(), this->Words.end(), 0);
   this->ActiveBlocks = 0;
+  this->DroppedListEntries = 0;
+  this->ListEntries = 0;
   const int nb = this->GetNumberOfBlocks();
+  const int count = std::min(static_cast<int>(gaussians.size()), MaximumListFunctions);
+  this->Lists.assign(2 * static_cast<size_t>(nb), 0u);
+  std::vector<double> bounds(count);
+  std::vector<int> order(count);
   for (int block = 0; block < nb; ++block)
   {
     if (this->Empty[block])
@@ -206,15 +212,55 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
     const double lo[2] = { box[0], box[2] };
     const double hi[2] = { box[1], box[3] };
     double depth = 0.0;
-    for (const Gaussian& g : gaussians)
+    for (int j = 0; j < count; ++j)
     {
-      depth +=
+      const Gaussian& g = gaussians[j];
+      bounds[j] =
         g.Tau * this->BlockDiagonal * etf::MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
+      depth += bounds[j];
     }
-    if (depth > opticalDepth)
+    if (!(depth > opticalDepth))
     {
-      this->Words[block / 32] |= static_cast<int>(1u << (block % 32));
-      ++this->ActiveBlocks;
+      continue; // every ETF dropped: the block is skipped
+    }
+    this->Words[block / 32] |= static_cast<int>(1u << (block % 32));
+    ++this->ActiveBlocks;
+    // Drop the smallest bounds while their sum stays within the budget.
+    for (int j = 0; j < count; ++j)
+    {
+      order[j] = j;
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return bounds[a] < bounds[b]; });
+    double dropped = 0.0;
+    unsigned int* list = &this->Lists[2 * static_cast<size_t>(block)];
+    for (int j : order)
+    {
+      if (dropped + bounds[j] <= opticalDepth)
+      {
+        dropped += bounds[j];
+        ++this->DroppedListEntries;
+        continue;
+      }
+      list[j / 32] |= 1u << (j % 32);
+      ++this->ListEntries;
+    }
+  }
+
+  // RGBA8 texels, two per block along x.
+  const int nx = this->Counts[0];
+  this->ListTexels.assign(8 * static_cast<size_t>(nb), 0);
+  for (int block = 0; block < nb; ++block)
+  {
+    const int i = block % nx;
+    const int rest = block / nx; // j + ny k
+    for (int w = 0; w < 2; ++w)
+    {
+      const size_t texel = 2 * static_cast<size_t>(i) + w + 2 * static_cast<size_t>(nx) * rest;
+      const unsigned int word = this->Lists[2 * static_cast<size_t>(block) + w];
+      for (int byte = 0; byte < 4; ++byte)
+      {
+        this->ListTexels[4 * texel + byte] = static_cast<unsigned char>((word >> (8 * byte)) & 0xffu);
+      }
     }
   }
 }

@@ -22,13 +22,21 @@
  * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, its box maximum from etf::MaximumGaussianOverBox
  * of Core/BoxBound.h, diag the block's
  * world diagonal: the longest chord a ray can skip through it).
+ *
+ * The same pass gives each block its list of ETFs (a mask of 64 bits, two
+ * words): the ETFs with the smallest bounds tau_j diag max_{box} g_j are
+ * dropped from it while the sum of the dropped bounds stays at or below the
+ * per-block optical depth, so a ray that evaluates only a block's list loses
+ * no more than it would lose by skipping the block (an inactive block is one
+ * whose list is empty).
  */
 #ifndef vtkEllipsoidalGaussianVolumeBlocks_h
 #define vtkEllipsoidalGaussianVolumeBlocks_h
 
 #include "vtkType.h" // For vtkMTimeType
 
-#include <vector> // For std::vector
+#include <cstddef> // For size_t
+#include <vector>  // For std::vector
 
 class vtkDataArray;
 class vtkImageData;
@@ -53,8 +61,25 @@ public:
    */
   bool Update(vtkImageData* input, vtkDataArray* scalars, bool twoFields, const int components[2]);
 
-  /** Set the active flags for these Gaussians; opticalDepth is the per-block bound. */
+  /** Set the active flags and the ETF lists for these Gaussians; opticalDepth is the per-block bound. */
   void ComputeActiveFlags(const std::vector<Gaussian>& gaussians, double opticalDepth);
+
+  /** The most Gaussians a list holds (two 32-bit words). */
+  static constexpr int MaximumListFunctions = 64;
+  /** Word w (0: Gaussians 0-31, 1: 32-63) of the block's list: bit j set = Gaussian 32 w + j kept. */
+  unsigned int GetListWord(int block, int word) const
+  {
+    return this->Lists[2 * static_cast<std::size_t>(block) + word];
+  }
+  /** Entries dropped from the lists of active blocks (an active block's dropped ETFs). */
+  vtkIdType GetNumberOfDroppedListEntries() const { return this->DroppedListEntries; }
+  /** Entries kept in all lists (the ETF evaluations per sample, summed over blocks). */
+  vtkIdType GetNumberOfListEntries() const { return this->ListEntries; }
+  /** The lists as bytes for an RGBA8 texture of (2 nx, ny, nz) texels: texel
+   * (2 i + w, j, k) holds word w of block (i, j, k), least significant byte in R. */
+  const std::vector<unsigned char>& GetListTexels() const { return this->ListTexels; }
+  /** World diagonal of one block (the chord length of the bound). */
+  double GetBlockDiagonal() const { return this->BlockDiagonal; }
 
   int GetBlockSize() const { return this->BlockSize; }
   void GetBlockCounts(int counts[3]) const;
@@ -88,6 +113,10 @@ private:
   int ActiveBlocks = 0;
   std::vector<float> Boxes;
   std::vector<int> Words = std::vector<int>(MaximumWords, 0);
+  std::vector<unsigned int> Lists;
+  std::vector<unsigned char> ListTexels;
+  vtkIdType DroppedListEntries = 0;
+  vtkIdType ListEntries = 0;
 };
 
 #endif

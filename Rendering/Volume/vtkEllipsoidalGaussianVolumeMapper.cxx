@@ -18,6 +18,8 @@
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
 #include "vtkUniforms.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -66,6 +68,11 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
+  // The block lists as an RGBA8 texture of (2 nx, ny, nz) texels, uploaded
+  // when the lists change (ListsUploaded false) and bound around the
+  // superclass's render.
+  vtkSmartPointer<vtkTextureObject> ListTexture;
+  bool ListsUploaded = false;
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
   int UniformComponents = 0;
@@ -263,6 +270,7 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
   return vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(
     this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping) +
+    (this->UsesBlockLists() ? 1 : 0) +
     (this->Impl->Shade ? vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents() : 0);
 }
 
@@ -371,6 +379,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.Components[0] = components[0];
   configuration.Components[1] = components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
+  configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
   configuration.Lights = impl.Shade ? impl.Lighting.GetNumberOfLights() : 0;
   configuration.MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
@@ -444,6 +453,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   // Block flags (when the drawn ETFs change).
   if (!impl.FlagsValid || impl.Functions != impl.LastFlagged)
   {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
     std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(impl.Functions.GetCount());
     for (int j = 0; j < impl.Functions.GetCount(); ++j)
     {
@@ -455,7 +466,22 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
       gaussians, SkippingOpticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
     impl.LastFlagged = impl.Functions;
     impl.FlagsValid = true;
+    impl.ListsUploaded = false;
+    if (this->UsesBlockLists())
+    {
+      this->UploadBlockLists(ren);
+    }
+    timer->StopTimer();
+    this->LastBlockUpdateSeconds = timer->GetElapsedTime();
     ++this->NumberOfBlockUpdates;
+  }
+  if (this->UsesBlockLists() && !impl.ListsUploaded)
+  {
+    this->UploadBlockLists(ren); // lists turned on after the last block update
+  }
+  if (!this->UsesBlockLists())
+  {
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockMasks" });
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
@@ -495,7 +521,21 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
       }
       ~ConfigurationScope() { this->Flag = false; }
     } scope(impl.ReportShaderConfiguration);
+    // The lists' texture is bound for the whole render; its unit reaches the
+    // sampler as the int custom uniform etf_blockMasks, which VTK sets on
+    // every frame (see vtkEllipsoidalGaussianVolumeShader).
+    vtkTextureObject* lists = this->UsesBlockLists() ? impl.ListTexture.Get() : nullptr;
+    if (lists)
+    {
+      lists->Activate();
+      vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
+        "etf_blockMasks", lists->GetTextureUnit());
+    }
     this->Superclass::GPURender(ren, vol);
+    if (lists)
+    {
+      lists->Deactivate();
+    }
   }
   ++this->NumberOfRenders;
 
@@ -505,6 +545,72 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
     ++this->NumberOfShaderBuilds;
   }
   this->CountUploads();
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeMapper::UsesBlockLists() const
+{
+  return this->EmptySpaceSkipping && this->BlockFunctionLists;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::UploadBlockLists(vtkRenderer* ren)
+{
+  Internals& impl = *this->Impl;
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return;
+  }
+  if (!impl.ListTexture)
+  {
+    impl.ListTexture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  vtkTextureObject* texture = impl.ListTexture;
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int* counts = impl.Blocks.GetBlockCounts();
+  const std::vector<unsigned char>& texels = impl.Blocks.GetListTexels();
+  if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
+        const_cast<unsigned char*>(texels.data())))
+  {
+    vtkErrorMacro(<< "Cannot upload the block ETF lists (" << 2 * counts[0] << " x " << counts[1]
+                  << " x " << counts[2] << " RGBA8 texels).");
+    return;
+  }
+  impl.ListsUploaded = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Impl->ListTexture)
+  {
+    this->Impl->ListTexture->ReleaseGraphicsResources(window);
+    this->Impl->ListsUploaded = false;
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfBlockListEntries()
+{
+  return this->Impl->Blocks.GetNumberOfListEntries();
+}
+
+unsigned int vtkEllipsoidalGaussianVolumeMapper::GetBlockListWord(int block, int word)
+{
+  if (block < 0 || block >= this->Impl->Blocks.GetNumberOfBlocks() || word < 0 || word > 1 ||
+    !this->Impl->FlagsValid)
+  {
+    vtkErrorMacro(<< "GetBlockListWord: no block " << block << ", word " << word
+                  << " at the last block update.");
+    return 0;
+  }
+  return this->Impl->Blocks.GetListWord(block, word);
 }
 
 //------------------------------------------------------------------------------
@@ -539,6 +645,9 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
   os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
+  os << indent << "BlockListEntries: " << impl.Blocks.GetNumberOfListEntries() << "\n";
+  os << indent << "LastBlockUpdateSeconds: " << this->LastBlockUpdateSeconds << "\n";
   os << indent << "Shaded (last render): " << (impl.Shade ? "yes" : "no") << ", "
      << this->GetNumberOfShadingLights() << " light(s)\n";
   os << indent << "MaximumNumberOfFunctions: " << MaximumFunctions << "\n";

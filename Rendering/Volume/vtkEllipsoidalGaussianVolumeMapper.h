@@ -195,6 +195,35 @@ public:
   /** Turn empty-space skipping off. */
   virtual void EmptySpaceSkippingOff() { this->SetEmptySpaceSkipping(false); }
 
+  /**
+   * Per-block ETF lists (with EmptySpaceSkipping; initial value: off): each
+   * block keeps a mask of the drawn ETFs that can contribute in it, from the
+   * same exact box bound as the skipping (the ETFs with the smallest bounds
+   * are dropped while their sum stays within the per-block budget, so the
+   * total optical depth dropped along a ray stays below
+   * GetSkippingOpticalDepthBound()), and a sample evaluates only its block's
+   * list. The masks are an RGBA8 texture; an ETF edit recomputes and uploads
+   * them (no shader build, no volume upload). Rebuilds the shader.
+   */
+  vtkSetMacro(BlockFunctionLists, bool);
+  /** Whether per-block ETF lists are on. */
+  vtkGetMacro(BlockFunctionLists, bool);
+  /** Turn per-block ETF lists on. */
+  virtual void BlockFunctionListsOn() { this->SetBlockFunctionLists(true); }
+  /** Turn per-block ETF lists off. */
+  virtual void BlockFunctionListsOff() { this->SetBlockFunctionLists(false); }
+  /**
+   * Entries in all blocks' lists at the last block update (ETF evaluations
+   * per sample summed over the blocks; the active blocks times the drawn ETFs
+   * without lists).
+   */
+  vtkIdType GetNumberOfBlockListEntries();
+  /** Word w (0 or 1) of the ETF mask of a block at the last block update (bit j: rendered ETF 32 w + j). */
+  unsigned int GetBlockListWord(int block, int word)
+    VTK_EXPECTS(0 <= word && word < 2 && 0 <= block);
+  /** Seconds the last block update took (flags, lists and, with lists, the mask texture's upload). */
+  vtkGetMacro(LastBlockUpdateSeconds, double);
+
   /** The most ETFs drawn (the uniform array's size): 64. */
   static int GetMaximumNumberOfFunctions();
 
@@ -256,6 +285,9 @@ public:
    */
   int GetNumberOfShadingLights();
 
+  /** Releases the block lists' texture too. */
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
 protected:
   vtkEllipsoidalGaussianVolumeMapper();
   ~vtkEllipsoidalGaussianVolumeMapper() override;
@@ -264,6 +296,8 @@ protected:
 
   int IntegrationMode = ADAPTIVE;
   bool EmptySpaceSkipping = true;
+  bool BlockFunctionLists = false;
+  double LastBlockUpdateSeconds = 0.0;
   double AdaptiveThreshold = 1.0;
   int NumberOfShaderBuilds = 0;
   int NumberOfVolumeUploads = 0;
@@ -277,6 +311,8 @@ private:
 
   // False when the render must stop (messages given); prepares uniforms and blocks.
   bool PrepareRender(vtkRenderer* ren, vtkVolume* vol);
+  bool UsesBlockLists() const;
+  void UploadBlockLists(vtkRenderer* ren);
   void CountUploads();
 
   struct Internals;

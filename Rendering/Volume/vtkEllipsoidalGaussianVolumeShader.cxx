@@ -23,6 +23,7 @@ enum OwnedTag
   SHADING_IMPL,
   SHADING_EXIT,
   TERMINATION_DEC,
+  CUSTOM_UNIFORMS_DEC,
   NUMBER_OF_TAGS
 };
 } // namespace
@@ -31,7 +32,8 @@ enum OwnedTag
 const std::vector<std::string>& vtkEllipsoidalGaussianVolumeShader::GetOwnedTags()
 {
   static const std::vector<std::string> tags = { "//VTK::Shading::Dec", "//VTK::Shading::Init",
-    "//VTK::Shading::Impl", "//VTK::Shading::Exit", "//VTK::Termination::Dec" };
+    "//VTK::Shading::Impl", "//VTK::Shading::Exit", "//VTK::Termination::Dec",
+    "//VTK::CustomUniforms::Dec" };
   return tags;
 }
 
@@ -58,9 +60,14 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   {
     declarations << "#define ETF_TWO_FIELDS\n";
   }
+  const bool lists = c.Skipping && c.BlockLists;
   if (c.Skipping)
   {
     declarations << "#define ETF_SKIPPING\n";
+  }
+  if (lists)
+  {
+    declarations << "#define ETF_BLOCK_LISTS\n";
   }
   declarations << etfSegmentIntegral << "\n";
   if (c.Shade)
@@ -80,6 +87,18 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   // After the loop: the partial segment from the last sample to the exit.
   this->Code[SHADING_EXIT] = etfShadingExit;
   this->Code[TERMINATION_DEC] = etfTerminationDec;
+  // VTK 9.1/9.2 declare every custom uniform as a scalar (the block lists'
+  // sampler would be "uniform int"): the sampler is declared here and VTK's
+  // int declaration of the same name is renamed by the preprocessor, so the
+  // int custom uniform etf_blockMasks (the texture unit, set by VTK on every
+  // frame, build frames included) reaches the sampler through
+  // glGetUniformLocation("etf_blockMasks").
+  this->Code[CUSTOM_UNIFORMS_DEC] = lists
+    ? std::string("uniform sampler3D etf_blockMasks;\n"
+                  "#define etf_blockMasks etf_blockMasksUnitAsDeclaredByVTK\n"
+                  "//VTK::CustomUniforms::Dec\n"
+                  "#undef etf_blockMasks\n")
+    : std::string("//VTK::CustomUniforms::Dec\n");
 }
 
 //------------------------------------------------------------------------------

@@ -48,6 +48,7 @@ public:
     bool TwoFields = false;
     int Components[2] = { 0, 1 }; // texture component of each feature axis
     bool Skipping = true;
+    bool BlockLists = false; // with Skipping: per-block ETF lists (etf_blockMasks)
     bool Shade = false; // gradient shading (etfLighting.glsl)
     int Lights = 0;     // lights shaded with (a loop of constant trip count)
     int MaximumLights = 6;
@@ -60,7 +61,7 @@ public:
     {
       return this->IntegrationMode == o.IntegrationMode && this->TwoFields == o.TwoFields &&
         this->Components[0] == o.Components[0] && this->Components[1] == o.Components[1] &&
-        this->Skipping == o.Skipping && this->Shade == o.Shade && this->Lights == o.Lights &&
+        this->Skipping == o.Skipping && this->BlockLists == o.BlockLists && this->Shade == o.Shade && this->Lights == o.Lights &&
         this->MaximumLights == o.MaximumLights && this->MaximumFunctions == o.MaximumFunctions &&
         this->ErfTableSize == o.ErfTableSize && this->ErfTableRange == o.ErfTableRange &&
         this->AdaptiveLength == o.AdaptiveLength;

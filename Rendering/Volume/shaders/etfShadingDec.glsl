@@ -5,7 +5,9 @@
 // gradient magnitude), ETF_SHADE (gradient shading of the colour: the
 // functions of etfLighting.glsl), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the
 // texture components of the two axes), ETF_SKIPPING (empty-space skipping over a block
-// grid), ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
+// grid), ETF_BLOCK_LISTS (with skipping: each block's list of the ETFs that can
+// contribute there, a 64-bit mask in the RGBA8 texture etf_blockMasks, and
+// only those are evaluated), ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
 // functions of etfSegmentIntegral.glsl. The uniforms etf_* are the mapper's
 // custom uniforms (VTK declares them with the other custom uniforms): changing
 // them needs no shader rebuild. ETF j is etf_functions[3j .. 3j+2]:
@@ -26,6 +28,11 @@ float etf_logSegmentLength;
 #ifdef ETF_SKIPPING
 float etf_blockStepsLeft; // whole steps left inside the current active block
 #endif
+#ifdef ETF_BLOCK_LISTS
+uvec2 etf_blockList; // the ETFs of the current active block (bit j: ETF 32 w + j in word w)
+uvec2 etf_allList;   // every drawn ETF: for samples and segments outside a cached block
+#endif
+
 
 // Steps (fractional) from p along g_dirStep to the exit of the texture box
 // [in_texMin, in_texMax]; 1e30 for a zero direction.
@@ -165,6 +172,35 @@ float etf_unitSegmentIntegralTable(vec2 a, vec2 b)
 }
 #endif
 
+#ifdef ETF_BLOCK_LISTS
+// The ETF loop over a list: only its set bits (llvmpipe runs an if-body masked
+// for every SIMD lane, so a bit test per ETF would save nothing), in
+// increasing j as without lists. GLSL 1.50 has no findLSB: the lowest set bit
+// m & (~m + 1) is a power of two, whose log2 is exact (rounded for safety).
+#define ETF_FOR_EACH_LISTED(statement) \
+  for (int etf_w = 0; etf_w < 2; ++etf_w) \
+  { \
+    uint etf_m = list[etf_w]; \
+    while (etf_m != 0u) \
+    { \
+      uint etf_low = etf_m & (~etf_m + 1u); \
+      etf_m ^= etf_low; \
+      int etf_j = 32 * etf_w + int(log2(float(etf_low)) + 0.5); \
+      statement; \
+    } \
+  }
+
+// Word w of block b's list: texel (2 b.x + w, b.y, b.z) of etf_blockMasks,
+// least significant byte in red.
+uvec2 etf_readBlockList(ivec3 b)
+{
+  uvec4 lo = uvec4(texelFetch(etf_blockMasks, ivec3(2 * b.x, b.y, b.z), 0) * 255.0 + 0.5);
+  uvec4 hi = uvec4(texelFetch(etf_blockMasks, ivec3(2 * b.x + 1, b.y, b.z), 0) * 255.0 + 0.5);
+  return uvec2(lo.r | (lo.g << 8) | (lo.b << 16) | (lo.a << 24),
+    hi.r | (hi.g << 8) | (hi.b << 16) | (hi.a << 24));
+}
+#endif
+
 // Composite an emission-absorption contribution: optical depth and the
 // depth-weighted colour sum; never lets NaN or Inf reach g_fragColor. With
 // ETF_SHADE the colour (not the opacity) is shaded with the gradient.
@@ -200,79 +236,110 @@ void etf_composite(float opticalDepth, vec3 weightedColor, vec3 gradient)
 }
 
 #if ETF_MODE == 2
+// ETF j's term of a point sample at x.
+void etf_addSampleTerm(int j, vec2 x, inout float depth, inout vec3 weighted)
+{
+  vec2 z = etf_whiten(j, x);
+  float r = etf_functions[3 * j].z * etf_segmentLength * exp(-0.5 * dot(z, z));
+  depth += r;
+  weighted += r * etf_functions[3 * j + 2].rgb;
+}
+
 // Post-classification at one sample: opacity 1 - exp(-D sum_j tau_j g_j(x)),
-// colour shaded with the sample's gradient.
+// colour shaded with the sample's gradient; with ETF_BLOCK_LISTS only the ETFs
+// of list.
+#ifdef ETF_BLOCK_LISTS
+void etf_compositeSample(vec2 x, vec3 gradient, uvec2 list)
+#else
 void etf_compositeSample(vec2 x, vec3 gradient)
+#endif
 {
   float depth = 0.0;
   vec3 weighted = vec3(0.0);
+#ifdef ETF_BLOCK_LISTS
+  ETF_FOR_EACH_LISTED(etf_addSampleTerm(etf_j, x, depth, weighted))
+#else
   for (int j = 0; j < ETF_MAX_FUNCTIONS; ++j)
   {
     if (j >= etf_count)
     {
       break;
     }
-    vec2 z = etf_whiten(j, x);
-    float r = etf_functions[3 * j].z * etf_segmentLength * exp(-0.5 * dot(z, z));
-    depth += r;
-    weighted += r * etf_functions[3 * j + 2].rgb;
+    etf_addSampleTerm(j, x, depth, weighted);
   }
+#endif
   etf_composite(depth, weighted, gradient);
 }
 #else
-// Pre-integrated segment between features f (front) and b (back), taken as
-// linear: R_j = tau_j D UnitSegmentIntegral(W_j (f - mu_j), W_j (b - mu_j)).
-// An ETF whose closest approach keeps tau_j D exp(-C/2) below 2^-24 is culled.
-// The colour is shaded with gradient (the mean of the endpoints' gradients).
+// ETF j's term of the pre-integrated segment from features f (front) to b
+// (back), taken as linear: R_j = tau_j D UnitSegmentIntegral(W_j (f - mu_j),
+// W_j (b - mu_j)). An ETF whose closest approach keeps tau_j D exp(-C/2)
+// below 2^-24 is culled.
+void etf_addSegmentTerm(int j, vec2 f, vec2 b, inout float depth, inout vec3 weighted)
+{
+  vec2 za = etf_whiten(j, f);
+  vec2 zb = etf_whiten(j, b);
+#if ETF_MODE == 3
+  // ADAPTIVE: the closed form only where the ETF is narrow against the
+  // feature change across the segment (whitened length L at least
+  // ETF_ADAPTIVE_LENGTH) and the segment comes near enough to the ETF's
+  // centre to matter (the culling test below, with the lower bound
+  // (|m| - L/2)^2 of |z|^2 on the segment, m its midpoint: no division);
+  // else one evaluation at the midpoint, within L^2 exp(-C/2) / 24 of the
+  // closed form. The closed form sits in a loop run at most once: llvmpipe
+  // skips a loop no SIMD lane enters, where it would run an if-body masked.
+  vec2 dz = zb - za;
+  float len2 = dot(dz, dz);
+  vec2 zm = 0.5 * (za + zb);
+  float unitIntegral = exp(-0.5 * dot(zm, zm)); // etf_unitSegmentIntegralMidpoint
+  float etf_nearest = max(length(zm) - 0.5 * sqrt(len2), 0.0);
+  bool etf_closedForm = len2 >= ETF_ADAPTIVE_LENGTH * ETF_ADAPTIVE_LENGTH &&
+    0.5 * etf_nearest * etf_nearest <= etf_functions[3 * j].w + etf_logSegmentLength + 16.6355;
+  while (etf_closedForm)
+  {
+    unitIntegral = etf_unitSegmentIntegralLong(za.x, za.y, zb.x, zb.y);
+    etf_closedForm = false;
+  }
+#else
+  float closest = etf_closestApproachSquared(za.x, za.y, zb.x, zb.y);
+  if (0.5 * closest > etf_functions[3 * j].w + etf_logSegmentLength + 16.6355)
+  {
+    return;
+  }
+#if ETF_MODE == 1
+  float unitIntegral = etf_unitSegmentIntegralTable(za, zb);
+#else
+  float unitIntegral = etf_unitSegmentIntegralAnalytic(za.x, za.y, zb.x, zb.y);
+#endif
+#endif
+  float r = etf_functions[3 * j].z * etf_segmentLength * unitIntegral;
+  depth += r;
+  weighted += r * etf_functions[3 * j + 2].rgb;
+}
+
+// The segment from f to b over every drawn ETF (with ETF_BLOCK_LISTS: over
+// the ETFs of list), composited; the colour is shaded with gradient (the mean
+// of the endpoints' gradients).
+#ifdef ETF_BLOCK_LISTS
+void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient, uvec2 list)
+#else
 void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient)
+#endif
 {
   float depth = 0.0;
   vec3 weighted = vec3(0.0);
+#ifdef ETF_BLOCK_LISTS
+  ETF_FOR_EACH_LISTED(etf_addSegmentTerm(etf_j, f, b, depth, weighted))
+#else
   for (int j = 0; j < ETF_MAX_FUNCTIONS; ++j)
   {
     if (j >= etf_count)
     {
       break;
     }
-    vec2 za = etf_whiten(j, f);
-    vec2 zb = etf_whiten(j, b);
-#if ETF_MODE == 3
-    // ADAPTIVE: the closed form only where the ETF is narrow against the
-    // feature change across the segment (whitened length L at least
-    // ETF_ADAPTIVE_LENGTH) and the segment comes near enough to the ETF's
-    // centre to matter (the culling test below, with the lower bound
-    // (|m| - L/2)^2 of |z|^2 on the segment, m its midpoint: no division);
-    // else one evaluation at the midpoint, within L^2 exp(-C/2) / 24 of the
-    // closed form. The closed form sits in a loop run at most once: llvmpipe
-    // skips a loop no SIMD lane enters, where it would run an if-body masked.
-    vec2 dz = zb - za;
-    float len2 = dot(dz, dz);
-    vec2 zm = 0.5 * (za + zb);
-    float unitIntegral = exp(-0.5 * dot(zm, zm)); // etf_unitSegmentIntegralMidpoint
-    float etf_nearest = max(length(zm) - 0.5 * sqrt(len2), 0.0);
-    bool etf_closedForm = len2 >= ETF_ADAPTIVE_LENGTH * ETF_ADAPTIVE_LENGTH &&
-      0.5 * etf_nearest * etf_nearest <= etf_functions[3 * j].w + etf_logSegmentLength + 16.6355;
-    while (etf_closedForm)
-    {
-      unitIntegral = etf_unitSegmentIntegralLong(za.x, za.y, zb.x, zb.y);
-      etf_closedForm = false;
-    }
-#else
-    float closest = etf_closestApproachSquared(za.x, za.y, zb.x, zb.y);
-    if (0.5 * closest > etf_functions[3 * j].w + etf_logSegmentLength + 16.6355)
-    {
-      continue;
-    }
-#if ETF_MODE == 1
-    float unitIntegral = etf_unitSegmentIntegralTable(za, zb);
-#else
-    float unitIntegral = etf_unitSegmentIntegralAnalytic(za.x, za.y, zb.x, zb.y);
-#endif
-#endif
-    float r = etf_functions[3 * j].z * etf_segmentLength * unitIntegral;
-    depth += r;
-    weighted += r * etf_functions[3 * j + 2].rgb;
+    etf_addSegmentTerm(j, f, b, depth, weighted);
   }
+#endif
   etf_composite(depth, weighted, gradient);
 }
 #endif

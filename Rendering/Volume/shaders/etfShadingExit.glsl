@@ -4,6 +4,11 @@
   // (without it an ETF seen only near the exit loses up to one step).
   // Not after early termination (the exit is then farther than one step) nor
   // past the depth-buffer termination point.
+#ifdef ETF_BLOCK_LISTS
+#define ETF_LIST_ARGUMENT_ALL , etf_allList
+#else
+#define ETF_LIST_ARGUMENT_ALL
+#endif
   if (!g_skip)
   {
     vec3 etf_last = g_dataPos - g_dirStep;
@@ -21,13 +26,13 @@
       // its far end.
       if (etf_isFinite(etf_exitFeature))
       {
-        etf_compositeSample(etf_exitFeature, etf_exitGradient);
+        etf_compositeSample(etf_exitFeature, etf_exitGradient ETF_LIST_ARGUMENT_ALL);
       }
 #else
       if (etf_hasPrevious && etf_isFinite(etf_exitFeature))
       {
         etf_compositeSegment(etf_previousFeature, etf_exitFeature,
-          0.5 * (etf_previousGradient + etf_exitGradient));
+          0.5 * (etf_previousGradient + etf_exitGradient) ETF_LIST_ARGUMENT_ALL);
       }
 #endif
       etf_segmentLength = etf_fullLength;

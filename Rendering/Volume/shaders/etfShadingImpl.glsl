@@ -7,16 +7,25 @@
       vec3 etf_sampleGradient;
       vec2 etf_feature = etf_features(g_dataPos, etf_sampleGradient);
       bool etf_valid = etf_isFinite(etf_feature);
+#ifdef ETF_BLOCK_LISTS
+      // The cached block's list holds for this sample (and the segment to it)
+      // only while the sample is inside that block: before the count-down,
+      // at least one whole step is left. Otherwise (a segment that crosses
+      // into the next block, or no block read yet) every drawn ETF.
+#define ETF_LIST_ARGUMENT , (etf_blockStepsLeft >= 1.0 ? etf_blockList : etf_allList)
+#else
+#define ETF_LIST_ARGUMENT
+#endif
 #if ETF_MODE == 2
       if (etf_valid)
       {
-        etf_compositeSample(etf_feature, etf_sampleGradient);
+        etf_compositeSample(etf_feature, etf_sampleGradient ETF_LIST_ARGUMENT);
       }
 #else
       if (etf_hasPrevious && etf_valid)
       {
         etf_compositeSegment(etf_previousFeature, etf_feature,
-          0.5 * (etf_previousGradient + etf_sampleGradient));
+          0.5 * (etf_previousGradient + etf_sampleGradient) ETF_LIST_ARGUMENT);
       }
       etf_previousFeature = etf_feature;
       etf_previousGradient = etf_sampleGradient;
@@ -33,7 +42,13 @@
       {
         ivec3 etf_block = etf_blockOf(g_dataPos);
         float etf_steps = etf_stepsInsideBlock(g_dataPos, etf_block);
+#ifdef ETF_BLOCK_LISTS
+        // The list is the flag too: an inactive block's list is empty.
+        etf_blockList = etf_readBlockList(etf_block);
+        if ((etf_blockList.x | etf_blockList.y) != 0u)
+#else
         if (etf_blockActive(etf_block))
+#endif
         {
           etf_blockStepsLeft = etf_steps;
         }

@@ -12,6 +12,13 @@
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;
 #endif
+#ifdef ETF_BLOCK_LISTS
+  // Bits 0 .. etf_count - 1: every drawn ETF.
+  etf_allList = uvec2(etf_count >= 32 ? 0xffffffffu : (1u << uint(etf_count)) - 1u,
+    etf_count >= 64 ? 0xffffffffu
+                    : (etf_count <= 32 ? 0u : (1u << uint(etf_count - 32)) - 1u));
+  etf_blockList = etf_allList;
+#endif
 #ifdef ETF_SHADE
   // View and halfway vectors of this ray (VTK's computeRayDirection(), dataset space).
   etf_initLighting(computeRayDirection());

@@ -1,0 +1,331 @@
+// Per-block ETF lists (BlockFunctionListsOn): a sample evaluates only the
+// ETFs its block's list holds. Asserts, 8-bit read-back (a channel may differ
+// by the 1/256 skipping bound plus one rounding level: TOLERANCE below):
+// - two spheres + a narrow ETF: lists on == skipping off within TOLERANCE,
+//   and the lists really drop entries (fewer than active blocks x ETFs);
+// - every block's dropped ETFs: tau_j diag g_j summed over them at every
+//   voxel feature the block's box covers (value and central-difference
+//   gradient magnitude over its padded voxel range, computed here
+//   independently of the mapper) stays at or below the per-block budget
+//   (1/256) / (nx + ny + nz), and the lists do exclude something;
+// - an edit moving ETF B onto sphere A's value, where A's blocks excluded it,
+//   shows in the next frame (green over A, the same image as a fresh
+//   lists-off render within TOLERANCE), with no shader build, no volume
+//   upload and one block update; turning lists on/off rebuilds once each;
+// - the full Engine (Data/engine_ct.nhdr) with vtkGMMHistogramFilter's default
+//   suggestions and with a narrow ETF (1 histogram bin along the value axis):
+//   lists on == skipping off within TOLERANCE at 256 x 256.
+#include "etfMapperTestScene.h"
+#include "etfTestUtilities.h"
+
+#include "vtkGMMHistogramFilter.h"
+#include "vtkNrrdReader.h"
+#include "vtkPointData.h"
+
+#include <cstdio>
+#include <string>
+
+namespace
+{
+const double Tolerance = 1.0 / 256.0 + 1.0 / 255.0 + 1e-6;
+
+// Largest sum, over the voxels a block's feature box covers, of the dropped
+// ETFs' tau_j diag g_j (the bound the lists must keep within the budget).
+double WorstDroppedDepth(vtkImageData* image, vtkEllipsoidalGaussianVolumeMapper* mapper,
+  vtkEllipsoidalGaussianTransferFunction* functions, int block, double unitDistance,
+  int& droppedEntries)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3];
+  image->GetSpacing(spacing);
+  const int b = mapper->GetBlockSize();
+  const int* counts = mapper->GetBlockCounts();
+  const int bi = block % counts[0], bj = (block / counts[0]) % counts[1],
+            bk = block / (counts[0] * counts[1]);
+  const int drawn = mapper->GetNumberOfRenderedFunctions();
+  std::vector<int> dropped;
+  for (int j = 0; j < drawn; ++j)
+  {
+    if (((mapper->GetBlockListWord(block, j / 32) >> (j % 32)) & 1u) == 0)
+    {
+      dropped.push_back(mapper->GetRenderedFunctionIndex(j));
+    }
+  }
+  droppedEntries = static_cast<int>(dropped.size());
+  if (dropped.empty())
+  {
+    return 0.0;
+  }
+  vtkDataArray* s = image->GetPointData()->GetScalars();
+  auto at = [&](int i, int j, int k) {
+    i = std::min(std::max(i, 0), dims[0] - 1);
+    j = std::min(std::max(j, 0), dims[1] - 1);
+    k = std::min(std::max(k, 0), dims[2] - 1);
+    return s->GetComponent(i + dims[0] * (j + dims[1] * static_cast<vtkIdType>(k)), 0);
+  };
+  const double diagonal =
+    b * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
+  double worst = 0.0;
+  for (int k = std::max(bk * b - 1, 0); k <= std::min((bk + 1) * b + 1, dims[2] - 1); ++k)
+    for (int j = std::max(bj * b - 1, 0); j <= std::min((bj + 1) * b + 1, dims[1] - 1); ++j)
+      for (int i = std::max(bi * b - 1, 0); i <= std::min((bi + 1) * b + 1, dims[0] - 1); ++i)
+      {
+        const double g[3] = { (at(i + 1, j, k) - at(i - 1, j, k)) / (2 * spacing[0]),
+          (at(i, j + 1, k) - at(i, j - 1, k)) / (2 * spacing[1]),
+          (at(i, j, k + 1) - at(i, j, k - 1)) / (2 * spacing[2]) };
+        const double x[2] = { at(i, j, k), std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) };
+        double depth = 0.0;
+        for (int e : dropped)
+        {
+          double c[2], cov[3];
+          functions->GetCenter(e, c);
+          functions->GetCovariance(e, cov);
+          const double det = cov[0] * cov[2] - cov[1] * cov[1];
+          const double dx = x[0] - c[0], dy = x[1] - c[1];
+          const double q = (cov[2] * dx * dx - 2 * cov[1] * dx * dy + cov[0] * dy * dy) / det;
+          const double tau = -std::log(1.0 - functions->GetPeakOpacity(e)) / unitDistance;
+          depth += tau * diagonal * std::exp(-0.5 * q);
+        }
+        worst = std::max(worst, depth);
+      }
+  return worst;
+}
+
+void SyntheticScene()
+{
+  auto image = etf_test::MakeVolume(etf_test::TwoSpheres);
+  etf_test::Scene scene(image, 0.5);
+  scene.AddSphereFunctions();
+  // A narrow ETF on the spheres' rim values (a thin boundary).
+  const double narrow[3] = { 1.0, 0.0, 400.0 };
+  const double rim[2] = { 150.0, 50.0 }, blue[3] = { 0.0, 0.0, 1.0 };
+  scene.Functions->AddFunction(rim, narrow, 0.9, blue);
+
+  scene.Mapper->EmptySpaceSkippingOff();
+  const std::vector<float> exact = scene.Render();
+  scene.Mapper->EmptySpaceSkippingOn();
+  scene.Mapper->BlockFunctionListsOn();
+  const int buildsBefore = scene.Mapper->GetNumberOfShaderBuilds();
+  const std::vector<float> listed = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == buildsBefore + 1);
+  ETF_CHECK(etf_test::AllFinite(listed));
+  const double difference = etf_test::MaxDifference(listed, exact);
+  std::printf("spheres: lists on vs skipping off max %.5f (tolerance %.5f), alpha max %.3f\n",
+    difference, Tolerance, etf_test::MaxAlpha(listed));
+  ETF_CHECK(difference <= Tolerance);
+  ETF_CHECK(etf_test::MaxAlpha(listed) > 0.5); // something is drawn
+
+  const int active = scene.Mapper->GetNumberOfActiveBlocks();
+  const vtkIdType entries = scene.Mapper->GetNumberOfBlockListEntries();
+  std::printf("spheres: %d active blocks, %lld list entries of %d\n", active,
+    static_cast<long long>(entries), active * 3);
+  ETF_CHECK(entries < 3LL * active && entries >= active);
+
+  // The dropped ETFs' bound, checked at the voxel features.
+  const int* counts = scene.Mapper->GetBlockCounts();
+  const double budget = vtkEllipsoidalGaussianVolumeMapper::GetSkippingOpticalDepthBound() /
+    (counts[0] + counts[1] + counts[2]);
+  double worst = 0.0;
+  int droppedTotal = 0;
+  for (int block = 0; block < counts[0] * counts[1] * counts[2]; ++block)
+  {
+    int dropped = 0;
+    worst = std::max(worst,
+      WorstDroppedDepth(image, scene.Mapper, scene.Functions, block, 1.0, dropped));
+    droppedTotal += dropped;
+  }
+  std::printf("spheres: %d dropped entries, worst dropped depth %.3g <= budget %.3g\n",
+    droppedTotal, worst, budget);
+  ETF_CHECK(droppedTotal > 0);
+  ETF_CHECK(worst <= budget);
+
+}
+
+// A ramp along x (value 8 i): each column of blocks has its own value range.
+// ETF B (green, value 200) is excluded from the lists of the first column of
+// blocks (values 0-72); moving it to value 24 must show in the next frame.
+void RampEdit()
+{
+  auto image = etf_test::MakeVolume([](int i, int, int) { return 8.0 * i; });
+  etf_test::Scene scene(image, 0.5);
+  const double covariance[3] = { 25.0, 0.0, 100.0 };
+  const double cA[2] = { 60.0, 8.0 }, cB[2] = { 200.0, 8.0 };
+  const double red[3] = { 1.0, 0.0, 0.0 }, green[3] = { 0.0, 1.0, 0.0 };
+  scene.Functions->AddFunction(cA, covariance, 0.3, red);
+  scene.Functions->AddFunction(cB, covariance, 0.3, green);
+  scene.Mapper->BlockFunctionListsOn();
+  const std::vector<float> before = scene.Render();
+  const int* counts = scene.Mapper->GetBlockCounts();
+  const int firstColumn = 0 + counts[0] * (1 + counts[1] * 1); // block (0, 1, 1)
+  ETF_CHECK(scene.Mapper->GetBlockListWord(firstColumn, 0) == 1u); // A only
+  const int pixel = etf_test::PixelAt(3.0, 15.5);                  // value 24
+  ETF_CHECK(before[pixel + 1] < 0.01f);
+
+  const int uploads = scene.Mapper->GetNumberOfVolumeUploads();
+  const int builds = scene.Mapper->GetNumberOfShaderBuilds();
+  const int blockUpdates = scene.Mapper->GetNumberOfBlockUpdates();
+  scene.Functions->Translate(1, 24.0 - 200.0, 0.0);
+  const std::vector<float> moved = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds);
+  ETF_CHECK(scene.Mapper->GetNumberOfVolumeUploads() == uploads);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 1);
+  ETF_CHECK((scene.Mapper->GetBlockListWord(firstColumn, 0) & 2u) != 0);
+  std::printf("edit: green at value 24 %.3f (was %.3f), last block update %.2g ms\n",
+    moved[pixel + 1], before[pixel + 1], 1e3 * scene.Mapper->GetLastBlockUpdateSeconds());
+  ETF_CHECK(moved[pixel + 1] > 0.1f);
+  scene.Mapper->BlockFunctionListsOff();
+  scene.Mapper->EmptySpaceSkippingOff();
+  const std::vector<float> movedExact = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds + 1);
+  const double movedDifference = etf_test::MaxDifference(moved, movedExact);
+  std::printf("edit: lists on vs skipping off after the move max %.5f\n", movedDifference);
+  ETF_CHECK(movedDifference <= Tolerance);
+}
+
+// The full Engine: lists on against skipping off, one oblique view.
+void EngineScene(const std::string& dataDir)
+{
+  vtkNew<vtkNrrdReader> reader;
+  reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (image->GetNumberOfPoints() == 0)
+  {
+    std::printf("engine_ct.nhdr not readable in %s\n", dataDir.c_str());
+    ETF_CHECK(false);
+    return;
+  }
+  vtkNew<vtkGMMHistogramFilter> fit;
+  fit->SetInputData(image);
+  fit->Update();
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> suggested;
+  suggested->DeepCopy(fit->GetTransferFunction());
+
+  // The narrow set: the suggestions with the first visible one given a
+  // 1-bin standard deviation along the value axis and peak opacity 0.95.
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> narrow;
+  narrow->DeepCopy(suggested);
+  double range[2];
+  image->GetScalarRange(range);
+  for (int j = 0; j < narrow->GetNumberOfFunctions(); ++j)
+  {
+    if (narrow->GetVisibility(j))
+    {
+      double cov[3];
+      narrow->GetCovariance(j, cov);
+      const double bin = (range[1] - range[0]) / 256.0;
+      const double sharp[3] = { bin * bin, 0.0, cov[2] };
+      narrow->SetCovariance(j, sharp);
+      narrow->SetPeakOpacity(j, 0.95);
+      break;
+    }
+  }
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(256, 256);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(0.5);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(1.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30.0);
+  renderer->GetActiveCamera()->Elevation(20.0);
+  renderer->ResetCameraClippingRange();
+  auto grab = [&]() {
+    window->Render();
+    vtkNew<vtkFloatArray> pixels;
+    window->GetRGBAPixelData(0, 0, 255, 255, 0, pixels);
+    return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * 256 * 256);
+  };
+  for (vtkEllipsoidalGaussianTransferFunction* set : { suggested.Get(), narrow.Get() })
+  {
+    const char* name = set == suggested.Get() ? "default suggestions" : "narrow ETF";
+    mapper->SetTransferFunction(set);
+    mapper->EmptySpaceSkippingOff();
+    mapper->BlockFunctionListsOff();
+    const std::vector<float> exact = grab();
+    mapper->EmptySpaceSkippingOn();
+    const std::vector<float> skipped = grab();
+    mapper->BlockFunctionListsOn();
+    const std::vector<float> listed = grab();
+    std::printf("Engine, %s: skipping without lists vs skipping off max %.5f\n",
+      set == suggested.Get() ? "default suggestions" : "narrow ETF",
+      etf_test::MaxDifference(skipped, exact));
+    double squares = 0.0;
+    for (size_t i = 0; i < exact.size(); ++i)
+    {
+      squares += (listed[i] - skipped[i]) * (listed[i] - skipped[i]);
+    }
+    const double difference = etf_test::MaxDifference(listed, skipped);
+    const double fromExact = etf_test::MaxDifference(listed, exact);
+    const int active = mapper->GetNumberOfActiveBlocks();
+    std::printf("Engine, %s: %d ETFs drawn, %d active blocks, %lld list entries (of %lld), "
+                "lists on vs off (skipping on) max %.5f RMSE %.6f; lists on vs skipping off "
+                "max %.5f; alpha max %.3f\n",
+      name, mapper->GetNumberOfRenderedFunctions(), active,
+      static_cast<long long>(mapper->GetNumberOfBlockListEntries()),
+      static_cast<long long>(active) * mapper->GetNumberOfRenderedFunctions(), difference,
+      std::sqrt(squares / exact.size()), fromExact, etf_test::MaxAlpha(listed));
+    ETF_CHECK(difference <= Tolerance);
+    ETF_CHECK(etf_test::MaxAlpha(listed) > 0.05);
+    ETF_CHECK(mapper->GetNumberOfBlockListEntries() <
+      static_cast<vtkIdType>(active) * mapper->GetNumberOfRenderedFunctions());
+    // The dropped ETFs' bound at every voxel feature of every block.
+    const int* counts = mapper->GetBlockCounts();
+    const double budget = vtkEllipsoidalGaussianVolumeMapper::GetSkippingOpticalDepthBound() /
+      (counts[0] + counts[1] + counts[2]);
+    double worst = 0.0;
+    long long droppedTotal = 0;
+    for (int block = 0; block < counts[0] * counts[1] * counts[2]; ++block)
+    {
+      int dropped = 0;
+      worst = std::max(worst, WorstDroppedDepth(image, mapper, set, block, 1.0, dropped));
+      droppedTotal += dropped;
+    }
+    std::printf("Engine, %s: %lld dropped entries, worst dropped depth at a voxel %.3g <= "
+                "budget %.3g\n",
+      name, droppedTotal, worst, budget);
+    ETF_CHECK(droppedTotal > 0);
+    ETF_CHECK(worst <= budget);
+    ETF_CHECK(worst > 1e-3 * budget); // the check is not vacuous: the lists use the budget
+    if (set == suggested.Get())
+    {
+      // Every block is active with these: the image with lists is within
+      // the bound of the one without any skipping.
+      ETF_CHECK(fromExact <= Tolerance);
+    }
+  }
+  window->RemoveRenderer(renderer);
+}
+
+std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == flag)
+    {
+      return argv[i + 1];
+    }
+  }
+  return fallback;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  SyntheticScene();
+  RampEdit();
+  EngineScene(Argument(argc, argv, "-D", "Data"));
+  return ETF_TEST_RESULT();
+}
