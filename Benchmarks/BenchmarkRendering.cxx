@@ -17,13 +17,15 @@
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
 //                      [--8bit] [--skipping-only] [--skipping-default-only]
+//                      [--block-lists-only]
 //                      [--function-count-only] [--many-functions-only] [--shading-only]
 //                      [--error-only] [--sharp-only] [--modes-only]
 //
 // Prints tables and writes rendering_error_time.csv, rendering_error_time_sharp.csv,
 // rendering_adaptive_threshold.csv, rendering_modes.csv, rendering_convergence.csv,
 // rendering_k.csv, rendering_many_functions.csv, rendering_skipping.csv,
-// rendering_skipping_default.csv, rendering_edit.csv, rendering_shading.csv (and
+// rendering_skipping_default.csv, rendering_edit.csv, rendering_shading.csv,
+// rendering_block_lists.csv (and
 // one PNG per method and scene at 0.5 voxel) into the output directory;
 // Benchmarks/plot_rendering.py draws the error-vs-time PNGs and the
 // equal-RMSE speed-ups.
@@ -103,6 +105,7 @@ struct Options
   bool ModesOnly = false;         // only the full-Engine frame times per mode (512 x 512)
   bool ErrorOnly = false;         // only the smooth error-vs-time rows
   bool SkippingDefaultOnly = false; // only skipping on the default suggestions (full data)
+  bool BlockListsOnly = false;      // only per-block ETF lists on/off (full data)
   bool Float = true;              // read images back from a float framebuffer
 };
 
@@ -948,6 +951,121 @@ void EditCost(Bench& bench, const Dataset& d, std::ofstream& csv)
   csv << d.Name << "," << a << "," << b << "\n";
 }
 
+void MedianOrbitTimes(Bench& bench, double& wall, double& cpu);
+
+// Per-block ETF lists on/off (skipping on, the default mode), three rounds
+// alternating the two states, median of the rounds' orbit medians, wall and
+// CPU time; the image difference on view 0; the cost of an ETF edit (the
+// block update: flags, lists and the lists' texture upload, timed by the
+// mapper) and of the frame after it.
+void BlockLists(Bench& bench, const Dataset& d, std::ofstream& csv)
+{
+  bench.Use(d);
+  bench.Mapper->SetTransferFunction(d.Functions);
+  bench.Mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE);
+  bench.Mapper->SetEmptySpaceSkipping(true);
+  bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
+  int dims[3];
+  d.Image->GetDimensions(dims);
+  std::vector<double> walls[2], cpus[2];
+  vtkSmartPointer<vtkFloatArray> image[2];
+  for (int round = 0; round < 3; ++round)
+  {
+    for (int on = 0; on < 2; ++on)
+    {
+      bench.Mapper->SetBlockFunctionLists(on != 0);
+      double wall, cpu;
+      MedianOrbitTimes(bench, wall, cpu);
+      walls[on].push_back(wall);
+      cpus[on].push_back(cpu);
+      if (round == 0)
+      {
+        bench.View(0);
+        bench.Window->Render();
+        image[on] = bench.Pixels();
+      }
+    }
+  }
+  const int n = bench.Opt.ImageSize;
+  const double difference = etf_test::ComparePixels(image[0], image[1], n, n, 4).Maximum;
+  const int drawn = bench.Mapper->GetNumberOfRenderedFunctions();
+  const int active = bench.Mapper->GetNumberOfActiveBlocks();
+  const double entries = static_cast<double>(bench.Mapper->GetNumberOfBlockListEntries());
+  const double perBlock = active > 0 ? entries / active : 0.0;
+
+  // Edit cost with lists on: move ETF 0 back and forth.
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  functions->DeepCopy(d.Functions);
+  bench.Mapper->SetTransferFunction(functions);
+  bench.View(1);
+  bench.Window->Render();
+  int first = 0;
+  while (first < functions->GetNumberOfFunctions() && !functions->GetVisibility(first))
+  {
+    ++first;
+  }
+  std::vector<double> updates, ordinary, edited;
+  for (int r = 0; r < 4; ++r)
+  {
+    ordinary.push_back(bench.TimedRender());
+    functions->Translate(first, (r % 2 ? -1.0 : 1.0) * 2.0, 0.0);
+    edited.push_back(bench.TimedRender());
+    updates.push_back(bench.Mapper->GetLastBlockUpdateSeconds());
+  }
+  bench.Mapper->SetTransferFunction(d.Functions);
+  bench.Mapper->SetBlockFunctionLists(false);
+
+  const double off = Median(walls[0]), on = Median(walls[1]);
+  const double offCpu = Median(cpus[0]), onCpu = Median(cpus[1]);
+  std::printf("\n%s (%d x %d x %d, %d x %d, ADAPTIVE, 0.5 voxel): %d ETFs drawn, %d active "
+              "blocks, %.2f listed per active block\n"
+              "  lists off %.4f s (cpu %.4f), on %.4f s (cpu %.4f): speed-up %.2fx wall, %.2fx "
+              "cpu; max |on - off| %.5f\n"
+              "  ETF edit: block update %.2f ms (median of 4), frame after the edit %.4f s vs "
+              "%.4f s\n",
+    d.Name.c_str(), dims[0], dims[1], dims[2], n, n, drawn, active, perBlock, off, offCpu, on,
+    onCpu, on > 0 ? off / on : 0.0, onCpu > 0 ? offCpu / onCpu : 0.0, difference,
+    1e3 * Median(updates), Median(edited), Median(ordinary));
+  csv << d.Name << "," << dims[0] << "x" << dims[1] << "x" << dims[2] << "," << n << ","
+      << drawn << "," << active << "," << perBlock << "," << off << "," << on << ","
+      << (on > 0 ? off / on : 0.0) << "," << offCpu << "," << onCpu << ","
+      << (onCpu > 0 ? offCpu / onCpu : 0.0) << "," << difference << "," << Median(updates)
+      << "," << Median(ordinary) << "," << Median(edited) << "\n";
+  csv.flush();
+}
+
+// The baseline test's fitted tooth ETFs (Rendering/Volume/Testing/Data/tooth_etfs.json).
+vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> FittedToothFunctions(const Options& options)
+{
+  std::ifstream json(options.DataDirectory + "/../Rendering/Volume/Testing/Data/tooth_etfs.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  auto functions = vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction>::New();
+  vtkNew<vtkETFJSONReader> reader;
+  reader->SetInputString(text);
+  reader->ReadFromInputStringOn();
+  return !text.empty() && reader->ReadInto(functions) ? functions : nullptr;
+}
+
+// Lists on/off on the full Engine and tooth, with the default suggestions
+// and with the 8-component fitted sets of the baseline test.
+void BlockListRows(Bench& bench, std::ofstream& csv)
+{
+  for (const char* name : { "engine", "tooth" })
+  {
+    auto image = Load(bench.Opt.DataDirectory + "/" + name + "_ct.nhdr", 1);
+    Dataset suggested{ std::string(name) + "-full-default", image, DefaultSuggestions(image), 1.0 };
+    BlockLists(bench, suggested, csv);
+    Dataset fitted{ std::string(name) + "-full-fitted-json", image,
+      std::string(name) == "engine" ? FittedEngineFunctions(bench.Opt)
+                                    : FittedToothFunctions(bench.Opt),
+      1.0 };
+    if (fitted.Functions)
+    {
+      BlockLists(bench, fitted, csv);
+    }
+  }
+}
+
 // Median wall and CPU time per frame over an orbit.
 void MedianOrbitTimes(Bench& bench, double& wall, double& cpu)
 {
@@ -1073,6 +1191,10 @@ int main(int argc, char* argv[])
     {
       options.SkippingDefaultOnly = true;
     }
+    else if (arg == "--block-lists-only")
+    {
+      options.BlockListsOnly = true;
+    }
     else if (arg == "--error-only")
     {
       options.ErrorOnly = true;
@@ -1134,6 +1256,17 @@ int main(int argc, char* argv[])
     std::ofstream skipping(out + "rendering_skipping_default.csv");
     skipping << skippingHeader;
     SkippingDefaultSuggestions(bench, skipping);
+    return 0;
+  }
+  const std::string listsHeader =
+    "dataset,dimensions,image_size,drawn_functions,active_blocks,listed_per_active_block,"
+    "lists_off_wall_s,lists_on_wall_s,wall_speedup,lists_off_cpu_s,lists_on_cpu_s,cpu_speedup,"
+    "max_abs_difference,edit_block_update_s,ordinary_frame_s,frame_after_edit_s\n";
+  if (options.BlockListsOnly)
+  {
+    std::ofstream lists(out + "rendering_block_lists.csv");
+    lists << listsHeader;
+    BlockListRows(bench, lists);
     return 0;
   }
   const std::string shadingHeader =
@@ -1256,5 +1389,9 @@ int main(int argc, char* argv[])
   std::ofstream shading(out + "rendering_shading.csv");
   shading << shadingHeader;
   ShadingRows(bench, datasets, shading);
+
+  std::ofstream lists(out + "rendering_block_lists.csv");
+  lists << listsHeader;
+  BlockListRows(bench, lists);
   return 0;
 }

@@ -173,20 +173,25 @@ float etf_unitSegmentIntegralTable(vec2 a, vec2 b)
 #endif
 
 #ifdef ETF_BLOCK_LISTS
-// The ETF loop over a list: only its set bits (llvmpipe runs an if-body masked
-// for every SIMD lane, so a bit test per ETF would save nothing), in
-// increasing j as without lists. GLSL 1.50 has no findLSB: the lowest set bit
-// m & (~m + 1) is a power of two, whose log2 is exact (rounded for safety).
+// The ETF loop over a list. The index j stays the same on every SIMD lane
+// (llvmpipe then reads etf_functions[3j] once per lane group; a per-lane j,
+// e.g. from iterating each lane's set bits, makes every uniform read a
+// gather, measured 0.74-0.88x as fast as no lists). An ETF's body runs
+// in a loop entered at most once: llvmpipe skips a loop no lane enters (an
+// if-body would run masked), so an ETF that no lane's list holds costs the
+// bit test only.
 #define ETF_FOR_EACH_LISTED(statement) \
-  for (int etf_w = 0; etf_w < 2; ++etf_w) \
+  for (int etf_j = 0; etf_j < ETF_MAX_FUNCTIONS; ++etf_j) \
   { \
-    uint etf_m = list[etf_w]; \
-    while (etf_m != 0u) \
+    if (etf_j >= etf_count) \
     { \
-      uint etf_low = etf_m & (~etf_m + 1u); \
-      etf_m ^= etf_low; \
-      int etf_j = 32 * etf_w + int(log2(float(etf_low)) + 0.5); \
+      break; \
+    } \
+    bool etf_listed = ((list[etf_j / 32] >> uint(etf_j - 32 * (etf_j / 32))) & 1u) != 0u; \
+    while (etf_listed) \
+    { \
       statement; \
+      etf_listed = false; \
     } \
   }
 
