@@ -7,6 +7,7 @@ set(vtketf_plugin_module_dirs
   Filters/Mixture
   Filters/Parallel
   Rendering/Volume
+  Interaction/Editor
   Plugin/Server)
 set(vtketf_plugin_module_files)
 foreach (dir IN LISTS vtketf_plugin_module_dirs)
@@ -24,6 +25,7 @@ paraview_add_plugin(EllipsoidalGaussianTransferFunctions
     vtketf::ETFFiltersMixture
     vtketf::ETFFiltersParallel
     vtketf::ETFRenderingVolume
+    vtketf::ETFInteractionEditor
     vtketf::ETFParaViewServer
   MODULE_FILES ${vtketf_plugin_module_files}
   SERVER_MANAGER_XML
