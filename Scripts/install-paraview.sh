@@ -4,7 +4,8 @@
 #
 #   bash Scripts/install-paraview.sh [PREFIX]      (default: $ETF_PARAVIEW_PREFIX
 #                                                  or /opt/vtketf-paraview)
-#   ETF_PARAVIEW_GUI=1 also installs the Qt development packages (GUI plugin parts).
+#   ETF_PARAVIEW_GUI=1 also installs the Qt development packages (the GUI
+#   plugin: the ETF editor dock panel) and python3-pyqt5 (its test).
 #
 # Why a private prefix (Documentation/paraview.md): python3-paraview, the only
 # package with pvpython and ParaView's Python modules, removes libvtk9-dev and
@@ -23,7 +24,9 @@ export DEBIAN_FRONTEND=noninteractive
 
 packages=(paraview paraview-dev openmpi-bin libopenmpi-dev xvfb xauth)
 if [ "${ETF_PARAVIEW_GUI:-0}" = 1 ]; then
-  packages+=(qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev)
+  # python3-pyqt5 (Debian's, the same Qt 5.15 as ParaView's): the GUI panel
+  # test drives the panel with QTest from the GUI's Python.
+  packages+=(qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev python3-pyqt5)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -52,3 +52,19 @@ add_test(NAME ParaView.StateRoundTrip
 set_tests_properties(ParaView.StateRoundTrip PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED pv_engine
   FAIL_REGULAR_EXPRESSION "${fail_regex}")
+
+# The GUI plugin (VTKETF_PARAVIEW_GUI): the ETF editor dock panel, driven in
+# the paraview GUI under Xvfb with QTest key events from its Python (PyQt5,
+# python3-pyqt5; skipped, exit 125, without it).
+if (vtketf_paraview_gui)
+  find_program(VTKETF_PARAVIEW_EXE paraview HINTS "${vtketf_pv_prefix}/bin" /usr/bin)
+  set(gui_plugin_file
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/EllipsoidalGaussianTransferFunctionsGUI/EllipsoidalGaussianTransferFunctionsGUI.so")
+  add_test(NAME ParaView.GUIPanel
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-paraview-gui.sh" "${VTKETF_PARAVIEW_EXE}"
+      "${vtketf_pv_prefix}" "${python_dir}/TestGUIPanel.py" "${temp}/gui_panel_result.txt" 540)
+  set_tests_properties(ParaView.GUIPanel PROPERTIES
+    LABELS "paraview" FIXTURES_REQUIRED pv_engine TIMEOUT 600 SKIP_RETURN_CODE 125
+    ENVIRONMENT "ETF_GUI_PLUGIN=${plugin_file};ETF_GUI_PANEL_PLUGIN=${gui_plugin_file};ETF_GUI_DATA=${engine};ETF_GUI_TEMP=${temp};ETF_GUI_SCREENSHOT=${temp}/paraview-gui-panel.png"
+    FAIL_REGULAR_EXPRESSION "ERROR:;^FAIL;ERR\\|")
+endif ()
