@@ -16,6 +16,7 @@
 //   counted as skipped) while other bits are binned.
 #include "FeatureHistogram.h"
 
+#include "etfSlabOrders.h"
 #include "etfTestUtilities.h"
 
 #include <cmath>
@@ -129,33 +130,9 @@ struct NoiseSource
   }
 };
 
-// parallelFor variants: in order, in reverse order, and one std::thread per
-// slab (each racing the others); the sums must not care.
-void InOrder(int first, int last, const std::function<void(int, int)>& body)
-{
-  body(first, last);
-}
-
-void Reversed(int first, int last, const std::function<void(int, int)>& body)
-{
-  for (int s = last - 1; s >= first; --s)
-  {
-    body(s, s + 1);
-  }
-}
-
-void Threaded(int first, int last, const std::function<void(int, int)>& body)
-{
-  std::vector<std::thread> threads;
-  for (int s = first; s < last; ++s)
-  {
-    threads.emplace_back([&body, s] { body(s, s + 1); });
-  }
-  for (std::thread& t : threads)
-  {
-    t.join();
-  }
-}
+using etf_test::InOrder;
+using etf_test::Reversed;
+using etf_test::Threaded;
 
 etf::SlabPartition Slabs(const NoiseSource& src)
 {

@@ -13,6 +13,7 @@
 // - the field's storage is reused when it is large enough.
 #include "GradientMagnitudeField.h"
 
+#include "etfSlabOrders.h"
 #include "etfTestUtilities.h"
 
 #include <cmath>
@@ -27,31 +28,9 @@ namespace
 {
 const double nan = std::numeric_limits<double>::quiet_NaN();
 
-void InOrder(int first, int last, const std::function<void(int, int)>& body)
-{
-  body(first, last);
-}
-
-void Reversed(int first, int last, const std::function<void(int, int)>& body)
-{
-  for (int s = last - 1; s >= first; --s)
-  {
-    body(s, s + 1);
-  }
-}
-
-void Threaded(int first, int last, const std::function<void(int, int)>& body)
-{
-  std::vector<std::thread> threads;
-  for (int s = first; s < last; ++s)
-  {
-    threads.emplace_back([&body, s] { body(s, s + 1); });
-  }
-  for (std::thread& t : threads)
-  {
-    t.join();
-  }
-}
+using etf_test::InOrder;
+using etf_test::Reversed;
+using etf_test::Threaded;
 
 template <typename T>
 struct Case
