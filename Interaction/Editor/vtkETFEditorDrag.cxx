@@ -1,5 +1,7 @@
 #include "vtkETFEditorDrag.h"
 
+#include "vtkMath.h"
+
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
 #include <algorithm>
@@ -9,14 +11,13 @@ namespace etf_editor
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 // Scaling below this fraction of the radius at the press is clamped (the
 // mouse crossing the centre would otherwise flip or collapse the axis).
 constexpr double SmallestScale = 0.02;
 
 double AngleOf(const double v[2])
 {
-  return std::atan2(v[1], v[0]) * 180.0 / Pi;
+  return vtkMath::DegreesFromRadians(std::atan2(v[1], v[0]));
 }
 
 double WrapDegrees(double a)

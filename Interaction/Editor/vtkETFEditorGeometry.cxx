@@ -1,5 +1,7 @@
 #include "vtkETFEditorGeometry.h"
 
+#include "vtkMath.h"
+
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
 #include <algorithm>
@@ -10,7 +12,6 @@ namespace etf_editor
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 }
 
 double ViewMapping::UnitsPerPixel(int axis) const
@@ -67,7 +68,7 @@ EllipseFrame EllipseFrame::FromSet(vtkEllipsoidalGaussianTransferFunction* set, 
   set->GetCenter(index, frame.Center);
   set->GetRadii(index, frame.Radii);
   frame.AngleDegrees = set->GetAngle(index);
-  const double angle = frame.AngleDegrees * Pi / 180.0;
+  const double angle = vtkMath::RadiansFromDegrees(frame.AngleDegrees);
   frame.Major[0] = std::cos(angle);
   frame.Major[1] = std::sin(angle);
   frame.Minor[0] = -frame.Major[1];
@@ -92,7 +93,7 @@ std::vector<float> EllipseFrame::ContourPolyline(const ViewMapping& view, double
   for (int i = 0; i <= n; ++i)
   {
     double feature[2], scene[2];
-    this->ContourPoint(2.0 * Pi * i / n, sigma, feature);
+    this->ContourPoint(2.0 * vtkMath::Pi() * i / n, sigma, feature);
     view.ToScene(feature, scene);
     points.push_back(static_cast<float>(scene[0]));
     points.push_back(static_cast<float>(scene[1]));

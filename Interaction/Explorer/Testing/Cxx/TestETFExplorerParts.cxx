@@ -137,7 +137,7 @@ int main()
   window->Render();
   const int builds = mapper->GetNumberOfShaderBuilds();
   const int uploads = mapper->GetNumberOfVolumeUploads();
-  Check(builds >= 1 && builds > buildsBefore - 1, "the first frame builds the shader", builds);
+  Check(builds > buildsBefore, "the first frame builds the shader", builds);
   functions->Translate(1, 5.0, 0.0);
   Check(strip->UpdatePreviews() == 1, "after moving ETF 1: one thumbnail");
   window->Render();

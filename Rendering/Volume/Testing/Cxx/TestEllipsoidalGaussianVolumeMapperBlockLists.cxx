@@ -133,7 +133,10 @@ void SyntheticScene()
     int dropped = 0;
     worst = std::max(worst,
       WorstDroppedDepth(image, scene.Mapper, scene.Functions, block, 1.0, dropped));
-    droppedTotal += dropped;
+    if (scene.Mapper->GetBlockListWord(block, 0) | scene.Mapper->GetBlockListWord(block, 1))
+    {
+      droppedTotal += dropped; // an active block that dropped some ETFs (an inactive one drops all)
+    }
   }
   std::printf("spheres: %d dropped entries, worst dropped depth %.3g <= budget %.3g\n",
     droppedTotal, worst, budget);
@@ -291,7 +294,10 @@ void EngineScene(const std::string& dataDir)
     {
       int dropped = 0;
       worst = std::max(worst, WorstDroppedDepth(image, mapper, set, block, 1.0, dropped));
-      droppedTotal += dropped;
+      if (mapper->GetBlockListWord(block, 0) | mapper->GetBlockListWord(block, 1))
+      {
+        droppedTotal += dropped; // active blocks only: an inactive one drops every ETF
+      }
     }
     std::printf("Engine, %s: %lld dropped entries, worst dropped depth at a voxel %.3g <= "
                 "budget %.3g\n",
