@@ -57,8 +57,9 @@ if (VTKETF_BUILD_APPS OR VTKETF_BUILD_TESTING)
     IOImage IOLegacy InteractionStyle RenderingFreeType TestingRendering
     RenderingContextOpenGL2 ViewsContext2D ViewsCore)
 endif ()
+# ParallelMPI only for the multi-process test of Filters/Parallel (skipped without it).
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtketf_vtk_components}
-  OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  OPTIONAL_COMPONENTS Python WrappingPythonCore ParallelMPI)
 
 # Python wrapping only where this VTK has it (VTK::WrappingPythonCore).
 set(vtketf_python_default OFF)

@@ -55,7 +55,33 @@ struct vtkETFFeatureHistogram::Internals
     etf::PointBox Owned;
     etf::PointFilter Filter;
     bool EmptyPiece = false;
+    // An AllPiecesSucceeded call or a reduction hook returned false: every
+    // piece knows the execution failed, no piece waits for another call.
+    bool FailureShared = false;
   };
+
+  static bool Execute(vtkETFFeatureHistogram* self, vtkImageData* input, vtkInformationVector** inputVector,
+    const int binned[6], Result& result, vtkImageData* image, vtkTable* samples);
+
+  // The one message for an execution with no point to bin anywhere.
+  static const char* NothingToBinMessage()
+  {
+    return "The input has an empty extent (or only ghost points): no point to bin.";
+  }
+
+  // Before a reduction: whether every piece got there. This piece did; when
+  // another did not, every piece stops here.
+  static bool AllPiecesReady(vtkETFFeatureHistogram* self, Result& r)
+  {
+    if (self->AllPiecesSucceeded(true))
+    {
+      return true;
+    }
+    r.FailureShared = true;
+    vtkErrorWithObjectMacro(self, "The histogram failed on another piece of the distributed volume (its error is "
+                                  "reported there): no histogram on any piece.");
+    return false;
+  }
 
   // vtkSMPTools::For for the Core kernel's steps (Core/FeatureHistogram.h).
   static void ParallelFor(int first, int last, const std::function<void(int, int)>& body)
@@ -67,27 +93,30 @@ struct vtkETFFeatureHistogram::Internals
   // range or the user's.
   static bool LayOutAxes(vtkETFFeatureHistogram* self, etf::FeatureRange& range, bool rangeComputed, Result& r)
   {
-    if (rangeComputed && !self->ReduceFeatureRange(range.Minimum, range.Maximum, range.Valid))
+    if (rangeComputed)
     {
-      return false;
-    }
-    if (rangeComputed && range.Empty())
-    {
-      self->NumberOfSkippedVoxels = range.Skipped;
-      if (r.EmptyPiece && range.Skipped == 0)
+      if (!AllPiecesReady(self, r))
       {
-        vtkErrorWithObjectMacro(self, "The input image has an empty extent (no point to bin).");
+        return false;
       }
-      else
+      if (!self->ReduceFeatureRange(range.Minimum, range.Maximum, range.Valid))
       {
-        vtkErrorWithObjectMacro(self, "No valid voxel: all " << range.Skipped << " voxels skipped as non-finite.");
+        r.FailureShared = true;
+        return false;
       }
-      return false;
     }
     for (int a = 0; a < 2; ++a)
     {
       double bounds[2] = { self->Range[a][0], self->Range[a][1] };
-      if (self->AutomaticRange[a])
+      // No valid voxel on any piece: bins over a placeholder range, so that
+      // the counts step (and its reduction) still runs on every piece; the
+      // execution then fails with the totals of all pieces (RequestData).
+      if (self->AutomaticRange[a] && range.Empty())
+      {
+        bounds[0] = 0.0;
+        bounds[1] = 1.0;
+      }
+      else if (self->AutomaticRange[a])
       {
         bounds[0] = range.Minimum[a];
         bounds[1] = range.Maximum[a];
@@ -102,6 +131,23 @@ struct vtkETFFeatureHistogram::Internals
                                                       << etf::DescribeHistogramProblem(problem) << ".");
         return false;
       }
+    }
+    return true;
+  }
+
+  // After binning: the counts of all pieces (ReduceHistogram), once every
+  // piece got here.
+  static bool ReduceCounts(vtkETFFeatureHistogram* self, Result& r)
+  {
+    if (!AllPiecesReady(self, r))
+    {
+      return false;
+    }
+    if (!self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
+          static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange))
+    {
+      r.FailureShared = true;
+      return false;
     }
     return true;
   }
@@ -127,8 +173,7 @@ struct vtkETFFeatureHistogram::Internals
     const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
     etf::ComputeHistogram(src, slabs, r.Axes, tables, r.Table, ParallelFor,
       [self](double done) { self->UpdateProgress(0.3 + 0.7 * done); });
-    return self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
-      static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+    return ReduceCounts(self, r);
   }
 
   // VALUE_GRADIENT_MAGNITUDE. KeepFeatures on: the gradient once into the
@@ -174,8 +219,7 @@ struct vtkETFFeatureHistogram::Internals
     const int tables = etf::ConcurrentSlabTables(vtkSMPTools::GetEstimatedNumberOfThreads(), slabs.Slabs, bins);
     etf::ComputeFieldHistogram(src, self->KeepFeatures ? &cache.Field : nullptr, slabs, r.Axes, tables, r.Table,
       ParallelFor, [self](double done) { self->UpdateProgress(0.4 + 0.6 * done); });
-    return self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
-      static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange);
+    return ReduceCounts(self, r);
   }
 
   // The value array of VALUE_GRADIENT_MAGNITUDE, checked; nullptr after an error.
@@ -288,28 +332,24 @@ struct vtkETFFeatureHistogram::Internals
 
   // The points to bin: OwnedExtent (when used) as a box of the input's grid,
   // and the points vtkGhostType leaves out. False after an error.
-  static bool SetUpPiece(vtkETFFeatureHistogram* self, vtkImageData* input, Result& r)
+  static bool SetUpPiece(vtkETFFeatureHistogram* self, vtkImageData* input, const int binned[6], Result& r)
   {
     int dims[3], extent[6];
     input->GetDimensions(dims);
     input->GetExtent(extent);
-    r.Owned = etf::PointBox::Whole(dims);
-    if (self->UseOwnedExtent)
+    const int* o = binned;
+    for (int a = 0; a < 3; ++a)
     {
-      const int* o = self->OwnedExtent;
-      for (int a = 0; a < 3; ++a)
-      {
-        r.Owned.Begin[a] = o[2 * a] - extent[2 * a];
-        r.Owned.End[a] = o[2 * a + 1] + 1 - extent[2 * a];
-      }
-      if (!r.Owned.Inside(dims))
-      {
-        vtkErrorWithObjectMacro(self, "OwnedExtent (" << o[0] << ", " << o[1] << ", " << o[2] << ", " << o[3] << ", "
-                                                      << o[4] << ", " << o[5] << ") is not inside the input extent ("
-                                                      << extent[0] << ", " << extent[1] << ", " << extent[2] << ", "
-                                                      << extent[3] << ", " << extent[4] << ", " << extent[5] << ").");
-        return false;
-      }
+      r.Owned.Begin[a] = o[2 * a] - extent[2 * a];
+      r.Owned.End[a] = o[2 * a + 1] + 1 - extent[2 * a];
+    }
+    if (!r.Owned.Inside(dims))
+    {
+      vtkErrorWithObjectMacro(self, << (self->UseOwnedExtent ? "OwnedExtent (" : "The piece's owned extent (")
+          << o[0] << ", " << o[1] << ", " << o[2] << ", " << o[3] << ", " << o[4] << ", " << o[5]
+          << ") is not inside the input extent (" << extent[0] << ", " << extent[1] << ", " << extent[2] << ", "
+          << extent[3] << ", " << extent[4] << ", " << extent[5] << ").");
+      return false;
     }
     r.EmptyPiece = r.Owned.Empty() || input->GetNumberOfPoints() < 1;
     vtkDataArray* ghosts = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
@@ -635,6 +675,67 @@ int vtkETFFeatureHistogram::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+bool vtkETFFeatureHistogram::AllPiecesSucceeded(bool thisPieceSucceeded)
+{
+  return thisPieceSucceeded;
+}
+
+void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])
+{
+  const int none[6] = { 0, -1, 0, -1, 0, -1 };
+  if (this->UseOwnedExtent)
+  {
+    std::copy_n(this->OwnedExtent, 6, extent);
+  }
+  else if (input)
+  {
+    input->GetExtent(extent);
+  }
+  else
+  {
+    std::copy_n(none, 6, extent);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Everything of an execution up to the filled outputs; false after an error
+// (reported). Under MPI the reductions happen inside (Run, RunValueGradient).
+bool vtkETFFeatureHistogram::Internals::Execute(vtkETFFeatureHistogram* self, vtkImageData* input,
+  vtkInformationVector** inputVector, const int binned[6], Result& result, vtkImageData* image, vtkTable* samples)
+{
+  if (!input)
+  {
+    vtkErrorWithObjectMacro(self, "No input image.");
+    return false;
+  }
+  const etf::HistogramProblem bins = etf::CheckHistogramBins(self->NumberOfBins[0], self->NumberOfBins[1]);
+  if (bins != etf::HistogramProblem::None)
+  {
+    vtkErrorWithObjectMacro(self, "NumberOfBins " << self->NumberOfBins[0] << " x " << self->NumberOfBins[1] << ": "
+                                                  << etf::DescribeHistogramProblem(bins) << "; nothing was allocated.");
+    return false;
+  }
+  if (!SetUpPiece(self, input, binned, result))
+  {
+    return false;
+  }
+  // An empty piece goes on: it takes part in the reductions (ReduceFeatureRange,
+  // ReduceHistogram); RequestData reports an empty result after them.
+  if (input->GetNumberOfPoints() == 1 && !result.EmptyPiece)
+  {
+    vtkErrorWithObjectMacro(self, "The input image has a single voxel: no distribution to histogram.");
+    return false;
+  }
+  if (!Compute(self, input, inputVector, result))
+  {
+    return false;
+  }
+  self->NumberOfSkippedVoxels = result.Table.Skipped;
+  self->NumberOfOutOfRangeVoxels = result.Table.OutOfRange;
+  FillOutputs(self, result, image, samples);
+  return true;
+}
+
 int vtkETFFeatureHistogram::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -645,65 +746,50 @@ int vtkETFFeatureHistogram::RequestData(
   samples->Initialize();
   this->NumberOfSkippedVoxels = this->NumberOfOutOfRangeVoxels = this->NumberOfNonEmptyBins = 0;
   this->ReusedFeatures = false;
-  if (!input)
-  {
-    vtkErrorMacro("No input image.");
-    return 0;
-  }
-  const etf::HistogramProblem bins = etf::CheckHistogramBins(this->NumberOfBins[0], this->NumberOfBins[1]);
-  if (bins != etf::HistogramProblem::None)
-  {
-    vtkErrorMacro("NumberOfBins " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1] << ": "
-                                  << etf::DescribeHistogramProblem(bins) << "; nothing was allocated.");
-    return 0;
-  }
-  Internals::Result result;
-  if (!Internals::SetUpPiece(this, input, result))
-  {
-    return 0;
-  }
-  // An empty piece goes on: it takes part in the reductions (ReduceFeatureRange,
-  // ReduceHistogram); the serial filter reports the empty extent after them.
-  if (input->GetNumberOfPoints() == 1 && !result.EmptyPiece)
-  {
-    vtkErrorMacro("The input image has a single voxel: no distribution to histogram.");
-    return 0;
-  }
+  // First, on every piece whatever follows (a distributed subclass may reduce here).
+  int binned[6];
+  this->ComputeBinnedExtent(input, inputVector[0]->GetInformationObject(0), binned);
 
+  Internals::Result result;
+  bool ok = false;
   try
   {
-    if (!Internals::Compute(this, input, inputVector, result))
-    {
-      return 0;
-    }
-    this->NumberOfSkippedVoxels = result.Table.Skipped;
-    this->NumberOfOutOfRangeVoxels = result.Table.OutOfRange;
-    Internals::FillOutputs(this, result, image, samples);
+    ok = Internals::Execute(this, input, inputVector, binned, result, image, samples);
   }
   catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
+                                                      << " bins; use fewer bins.");
+  }
+  if (!ok && !result.FailureShared)
+  {
+    // The other pieces wait at their next agreement: this piece's error
+    // becomes theirs (they report it), and no piece waits for a reduction.
+    this->AllPiecesSucceeded(false);
+  }
+  else if (ok && !Internals::AllPiecesReady(this, result))
+  {
+    ok = false; // another piece failed after the reductions (e.g. out of memory filling its outputs)
+  }
+  // From here on every number is the same on every piece.
+  if (ok && this->NumberOfNonEmptyBins == 0)
+  {
+    if (this->NumberOfSkippedVoxels == 0 && this->NumberOfOutOfRangeVoxels == 0)
+    {
+      vtkErrorMacro(<< Internals::NothingToBinMessage());
+    }
+    else
+    {
+      vtkErrorMacro("No valid voxel to bin: " << this->NumberOfSkippedVoxels << " skipped as non-finite, "
+                                              << this->NumberOfOutOfRangeVoxels << " outside the user range.");
+    }
+    ok = false;
+  }
+  if (!ok)
   {
     image->Initialize();
     samples->Initialize();
     this->NumberOfNonEmptyBins = 0;
-    vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
-                                                      << " bins; use fewer bins.");
-    return 0;
-  }
-  if (this->NumberOfNonEmptyBins == 0 && result.EmptyPiece && this->NumberOfSkippedVoxels == 0 &&
-    this->NumberOfOutOfRangeVoxels == 0)
-  {
-    image->Initialize();
-    samples->Initialize();
-    vtkErrorMacro("The input image has an empty extent (no point to bin).");
-    return 0;
-  }
-  if (this->NumberOfNonEmptyBins == 0)
-  {
-    image->Initialize();
-    samples->Initialize();
-    vtkErrorMacro("No valid voxel in range: " << this->NumberOfSkippedVoxels << " of " << input->GetNumberOfPoints()
-                                              << " skipped as non-finite, " << this->NumberOfOutOfRangeVoxels
-                                              << " out of range.");
     return 0;
   }
   this->UsedFeatureSpace->DeepCopy(result.Space);

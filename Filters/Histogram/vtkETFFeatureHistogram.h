@@ -53,7 +53,12 @@
  * whose vtkGhostType flags have a bit of GhostPointMask set (initially
  * DUPLICATEPOINT | HIDDENPOINT) are left out of both steps. A piece with no
  * point to bin still calls both hooks; only when the reduced result is empty
- * is the execution an error.
+ * is the execution an error. An error on one piece (a missing or bad array,
+ * an owned extent outside the input, running out of memory) must not leave
+ * the others waiting in a reduction: before each reduction and at the end
+ * every piece calls AllPiecesSucceeded (a distributed subclass reduces the
+ * flag), and a piece that failed calls it once more with false, so that
+ * every piece ends the execution with an error together.
  */
 #ifndef vtkETFFeatureHistogram_h
 #define vtkETFFeatureHistogram_h
@@ -229,6 +234,25 @@ protected:
    */
   virtual bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
     std::int64_t& outOfRange);
+  /**
+   * Called by every piece, with whether it got here without an error, right
+   * before each reduction hook (ReduceFeatureRange when a range is automatic,
+   * ReduceHistogram) and once after the outputs are filled; a piece that
+   * fails anywhere calls it once more with false, unless a call already
+   * returned false. Returns whether every piece succeeded; when false the
+   * execution ends with an error on every piece, with no further hook
+   * called. A reduction hook that returns false must have failed on every
+   * piece alike. Serial: returns thisPieceSucceeded.
+   */
+  virtual bool AllPiecesSucceeded(bool thisPieceSucceeded);
+  /**
+   * The extent whose points this execution bins, in the input's structured
+   * coordinates (the OwnedExtent rules apply: inside the input's extent, or
+   * empty). Called once per execution on every piece, first of all, input
+   * null or not (a distributed subclass may make a collective call here).
+   * Serial: OwnedExtent when UseOwnedExtent is on, else the input's extent.
+   */
+  virtual void ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]);
 
   int NumberOfBins[2] = { 256, 256 };
   bool AutomaticRange[2] = { true, true };

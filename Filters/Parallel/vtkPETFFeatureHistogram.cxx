@@ -2,10 +2,12 @@
 
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkExtentTranslator.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkPETFFeatureHistogram);
@@ -86,65 +89,107 @@ void vtkPETFFeatureHistogram::ComputeOwnedExtent(vtkImageData* piece, const int 
 }
 
 //------------------------------------------------------------------------------
-int vtkPETFFeatureHistogram::RequestData(
+void vtkPETFFeatureHistogram::RequestPiece(vtkInformation* inInfo, int piece, int pieces, int ghostLevels)
+{
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), piece);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghostLevels);
+}
+
+int vtkPETFFeatureHistogram::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  if (!this->Distributed())
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!this->Distributed() || !inInfo)
   {
-    this->SetUseOwnedExtent(false);
-    return this->Superclass::RequestData(request, inputVector, outputVector);
+    return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
   }
-  if (!input || input->GetNumberOfPoints() == 0)
+  // Each rank its piece of the whole volume, as the reduction expects (not
+  // the whole volume on every rank, which would count every voxel N times),
+  // with one ghost level more for the gradient at the piece's border.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghosts = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  RequestPiece(
+    inInfo, this->Controller->GetLocalProcessId(), this->Controller->GetNumberOfProcesses(), ghosts + 1);
+  return 1;
+}
+
+void vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation* inInfo, int extent[6])
+{
+  if (!this->Distributed() || this->UseOwnedExtent)
   {
-    // Nothing here to bin, but the other ranks wait for this one's share.
-    this->TakePartWithoutPoints();
-    vtkImageData::GetData(outputVector, 0)->Initialize();
-    vtkTable::GetData(outputVector, 1)->Initialize();
-    return 1;
+    this->Superclass::ComputeBinnedExtent(input, inInfo, extent);
+    return;
   }
   int whole[6];
   std::copy(this->GlobalExtent, this->GlobalExtent + 6, whole);
-  if (whole[0] > whole[1])
+  if (whole[0] > whole[1] && inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  }
+  else if (whole[0] > whole[1] && input)
+  {
+    input->GetExtent(whole);
+  }
+  // Does every rank hold the whole volume, with no ghost flags? Then no
+  // piece was produced (the producer ignored the request) and the ranks
+  // split the volume among themselves as the extent translator would.
+  int local = 0, all = 0;
+  if (input && input->GetNumberOfPoints() > 0 &&
+    !input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+  {
+    const int* e = input->GetExtent();
+    local = std::equal(e, e + 6, whole) ? 1 : 0;
+  }
+  if (!this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::MIN_OP))
+  {
+    all = 0;
+  }
+  std::fill(extent, extent + 6, 0);
+  extent[1] = extent[3] = extent[5] = -1;
+  if (all == 1)
+  {
+    vtkNew<vtkExtentTranslator> translator;
+    int piece[6];
+    if (translator->PieceToExtentThreadSafe(this->Controller->GetLocalProcessId(),
+          this->Controller->GetNumberOfProcesses(), 0, whole, piece, vtkExtentTranslator::BLOCK_MODE, 0))
     {
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    }
-    else
-    {
-      input->GetExtent(whole);
+      // The translator's pieces share their border planes: the upper piece's.
+      for (int a = 0; a < 3; ++a)
+      {
+        if (piece[2 * a + 1] < whole[2 * a + 1])
+        {
+          piece[2 * a + 1] -= 1;
+        }
+      }
+      std::copy(piece, piece + 6, extent);
     }
   }
-  int owned[6];
-  ComputeOwnedExtent(input, whole, owned);
-  this->SetOwnedExtent(owned);
-  this->SetUseOwnedExtent(true);
-  return this->Superclass::RequestData(request, inputVector, outputVector);
+  else if (input && input->GetNumberOfPoints() > 0)
+  {
+    ComputeOwnedExtent(input, whole, extent);
+  }
 }
 
-void vtkPETFFeatureHistogram::TakePartWithoutPoints()
+bool vtkPETFFeatureHistogram::AllPiecesSucceeded(bool thisPieceSucceeded)
 {
-  double minimum[2] = { DBL_MAX, DBL_MAX }, maximum[2] = { -DBL_MAX, -DBL_MAX };
-  std::int64_t valid = 0;
-  if (this->AutomaticRange[0] || this->AutomaticRange[1])
+  if (!this->Distributed())
   {
-    this->ReduceFeatureRange(minimum, maximum, valid);
-    if (valid == 0)
-    {
-      return; // every rank fails alike: no valid voxel anywhere
-    }
+    return thisPieceSucceeded;
   }
-  const std::int64_t bins = static_cast<std::int64_t>(this->NumberOfBins[0]) * this->NumberOfBins[1];
-  if (this->NumberOfBins[0] < 1 || this->NumberOfBins[1] < 1 || bins > GetMaximumNumberOfBins())
+  int local = thisPieceSucceeded ? 1 : 0, all = 0;
+  if (!this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::MIN_OP))
   {
-    return; // the other ranks stop at the same check, before binning
+    return false;
   }
-  std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
-  std::vector<double> sums(2 * static_cast<std::size_t>(bins), 0.0);
-  std::int64_t skipped = 0, outOfRange = 0;
-  this->ReduceHistogram(counts.data(), sums.data(), bins, skipped, outOfRange);
+  return all == 1;
 }
 
 //------------------------------------------------------------------------------
@@ -183,11 +228,32 @@ bool vtkPETFFeatureHistogram::ReduceHistogram(
     return true;
   }
   const int processes = this->Controller->GetNumberOfProcesses();
-  std::vector<vtkTypeInt64> local(counts, counts + bins), global(static_cast<std::size_t>(bins));
-  vtkTypeInt64 localTotals[2] = { skipped, outOfRange }, globalTotals[2] = { 0, 0 };
+  std::vector<vtkTypeInt64> local, global;
   // The sums in rank order on every rank (reproducible), not in whatever
   // order the MPI implementation's reduction adds them.
-  std::vector<double> gathered(static_cast<std::size_t>(2 * bins) * processes);
+  std::vector<double> gathered;
+  bool allocated = true;
+  try
+  {
+    local.assign(counts, counts + bins);
+    global.resize(static_cast<std::size_t>(bins));
+    gathered.resize(static_cast<std::size_t>(2 * bins) * processes);
+  }
+  catch (const std::bad_alloc&)
+  {
+    allocated = false;
+    vtkErrorMacro("Out of memory for reducing " << bins << " bins over " << processes << " processes.");
+  }
+  // A reduction hook that fails must fail on every rank alike.
+  if (!this->AllPiecesSucceeded(allocated))
+  {
+    if (allocated)
+    {
+      vtkErrorMacro("Reducing the histogram failed on another process (out of memory there).");
+    }
+    return false;
+  }
+  vtkTypeInt64 localTotals[2] = { skipped, outOfRange }, globalTotals[2] = { 0, 0 };
   if (!this->Controller->AllReduce(local.data(), global.data(), bins, vtkCommunicator::SUM_OP) ||
     !this->Controller->AllReduce(localTotals, globalTotals, 2, vtkCommunicator::SUM_OP) ||
     !this->Controller->AllGather(sums, gathered.data(), 2 * bins))

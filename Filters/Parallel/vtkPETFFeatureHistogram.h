@@ -20,7 +20,22 @@
  *   so the result is the same on every rank and in every run with the same
  *   number of ranks (not bit for bit the serial sums: a different order of
  *   additions; see Documentation/paraview.md).
- * Every rank makes every collective call, a rank with an empty piece too.
+ * Every rank makes every collective call, a rank with an empty piece too,
+ * and an error on one rank (a missing or bad array, out of memory) is an
+ * error on every rank: the ranks agree on success before each reduction
+ * (vtkETFFeatureHistogram::AllPiecesSucceeded), so none waits forever.
+ *
+ * The pieces: with more than one process the filter asks its input for
+ * piece GetLocalProcessId() of GetNumberOfProcesses() with one ghost level
+ * more than it is asked for (RequestUpdateExtent), whatever the downstream
+ * asked; an image source that can produce sub-extents then gives each rank
+ * its piece with a vtkGhostType layer. What each rank bins is decided in
+ * ComputeBinnedExtent, from the piece itself (ComputeOwnedExtent), never
+ * written into the filter's settings: a user OwnedExtent (UseOwnedExtent on)
+ * is used as given; when every rank holds the whole volume without ghost
+ * flags (a producer that ignores piece requests, e.g. SetInputData of the
+ * same image on every rank) each rank bins the extent translator's piece
+ * of its rank, so every voxel is still counted once.
  * Without a controller, or with one process, it is vtkETFFeatureHistogram.
  *
  * VTK's vtkPExtractHistogram2D (Filters/ParallelImaging) reduces a 2D
@@ -68,11 +83,21 @@ public:
    */
   static void ComputeOwnedExtent(vtkImageData* piece, const int wholeExtent[6], int owned[6]);
 
+  /**
+   * The input request of a distributed histogram: piece (the rank) of pieces
+   * (the number of ranks) with ghostLevels ghost levels (the downstream's
+   * request plus one, for the gradient), UPDATE_EXTENT the whole extent (a
+   * sub-extent producer splits it). Also used by vtkPGMMHistogramFilter.
+   */
+  static void RequestPiece(vtkInformation* inputInfo, int piece, int pieces, int ghostLevels);
+
 protected:
   vtkPETFFeatureHistogram();
   ~vtkPETFFeatureHistogram() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]) override;
+  bool AllPiecesSucceeded(bool thisPieceSucceeded) override;
   bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid) override;
   bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
     std::int64_t& outOfRange) override;
@@ -85,8 +110,6 @@ private:
   void operator=(const vtkPETFFeatureHistogram&) = delete;
 
   bool Distributed();
-  // A rank whose piece has no points still makes every collective call.
-  void TakePartWithoutPoints();
 };
 
 #endif

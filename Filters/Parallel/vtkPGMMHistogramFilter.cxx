@@ -34,6 +34,25 @@ vtkMultiProcessController* vtkPGMMHistogramFilter::GetController()
   return this->ParallelHistogram->GetController();
 }
 
+int vtkPGMMHistogramFilter::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The superclass asks for the whole extent and one ghost level more.
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkMultiProcessController* controller = this->GetController();
+  vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
+  if (controller && controller->GetNumberOfProcesses() > 1 && inInfo)
+  {
+    vtkPETFFeatureHistogram::RequestPiece(inInfo, controller->GetLocalProcessId(),
+      controller->GetNumberOfProcesses(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()));
+  }
+  return 1;
+}
+
 int vtkPGMMHistogramFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

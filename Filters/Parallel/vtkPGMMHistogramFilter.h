@@ -6,10 +6,14 @@
  * The histogram is computed by a vtkPETFFeatureHistogram (ghost-aware
  * binning, exact reduction over the controller's processes; see there), so
  * every rank holds the global histogram and fits the same mixture from the
- * same samples (greedy EM is deterministic for a seed). The filter asks its
- * input for one ghost level more than it is asked for (the gradient of the
- * points on a piece's border reads the neighbour's points). All outputs are
- * on every rank. With one process it is vtkGMMHistogramFilter.
+ * same samples (greedy EM is deterministic for a seed). With more than one
+ * process the filter asks its input for the piece of its rank (piece
+ * GetLocalProcessId() of GetNumberOfProcesses(), whatever the downstream
+ * asked) with one ghost level more than it is asked for (the gradient of the
+ * points on a piece's border reads the neighbour's points), so that in a
+ * plain VTK pipeline each rank reads its piece, not the whole volume. An
+ * error on one rank is an error on every rank. All outputs are on every
+ * rank. With one process it is vtkGMMHistogramFilter.
  */
 #ifndef vtkPGMMHistogramFilter_h
 #define vtkPGMMHistogramFilter_h
@@ -37,6 +41,7 @@ protected:
   vtkPGMMHistogramFilter();
   ~vtkPGMMHistogramFilter() override;
 
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
