@@ -790,6 +790,13 @@ int vtkETFFeatureHistogram::RequestData(
     image->Initialize();
     samples->Initialize();
     this->NumberOfNonEmptyBins = 0;
+    // Not up to date: the next Update executes again, on every piece alike
+    // (each failed), instead of only where an input changed; a piece that
+    // executes alone would wait in a reduction for the others.
+    for (int port = 0; port < 2; ++port)
+    {
+      outputVector->GetInformationObject(port)->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
+    }
     return 0;
   }
   this->UsedFeatureSpace->DeepCopy(result.Space);

@@ -63,7 +63,18 @@ int vtkPGMMHistogramFilter::RequestData(
   {
     this->ParallelHistogram->SetGlobalExtent(inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
   }
-  return this->Superclass::RequestData(request, inputVector, outputVector);
+  const int ok = this->Superclass::RequestData(request, inputVector, outputVector);
+  if (!ok)
+  {
+    // A failed execution (an error on any rank is one on every rank) is not
+    // up to date: the next Update executes on every rank, not only on those
+    // whose input changed, which would wait for the others in a reduction.
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      outputVector->GetInformationObject(port)->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
+    }
+  }
+  return ok;
 }
 
 void vtkPGMMHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
