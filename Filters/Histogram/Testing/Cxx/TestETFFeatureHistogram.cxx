@@ -716,7 +716,17 @@ void TestPieces()
     binned += all->GetComponent(t, 0);
   }
   ETF_CHECK(binned == flaggedA->GetNumberOfPoints());
-  ETF_CHECK(g->GetGhostPointMask() == 0);
+  // ... bit for bit the histogram of the piece alone (its ghost column
+  // included, the gradient clamped at the piece's border), range included.
+  double rangeAll[2][2];
+  g->GetUsedRange(0, rangeAll[0]);
+  g->GetUsedRange(1, rangeAll[1]);
+  const BruteForce unflagged(flaggedA, extentInWhole, n, rangeAll);
+  CheckAgainst(g, unflagged);
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    ETF_CHECK(rangeAll[axis][0] == unflagged.Minimum[axis] && rangeAll[axis][1] == unflagged.Maximum[axis]);
+  }
   g->SetGhostPointMask(1000);
   ETF_CHECK(g->GetGhostPointMask() == 255);
 
@@ -821,7 +831,9 @@ void TestKeptFeatures()
   kept->UseOwnedExtentOn();
   kept->Update();
   ETF_CHECK(!kept->GetReusedFeatures() && matchesFresh("owned extent"));
-  kept->Update(); // nothing changed: not executed, still the last result
+  const vtkMTimeType generated = kept->GetOutput()->GetUpdateTime();
+  kept->Update(); // nothing changed: not executed (an execution would reuse the kept features)
+  ETF_CHECK(kept->GetOutput()->GetUpdateTime() == generated && !kept->GetReusedFeatures());
   kept->SetNumberOfBins(64, 64);
   kept->Update();
   ETF_CHECK(kept->GetReusedFeatures() && matchesFresh("owned extent, new bins"));

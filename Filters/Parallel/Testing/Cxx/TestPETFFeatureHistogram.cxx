@@ -1,5 +1,5 @@
 // vtkPETFFeatureHistogram's owned extents and vtkPGMMHistogramFilter without
-// MPI (the MPI runs are the ParaView plugin's tests, Plugin/Testing):
+// MPI:
 // - ComputeOwnedExtent of ghosted pieces: ghost planes out, the shared plane
 //   to the upper piece (the lower one drops its upper plane), the whole
 //   extent's last plane kept;
@@ -8,7 +8,12 @@
 //   the whole volume bit for bit (counts), every voxel counted once;
 // - vtkPGMMHistogramFilter on one process (vtkDummyController) is
 //   vtkGMMHistogramFilter: the same ETF set, settings forwarded to its
-//   internal parallel histogram.
+//   internal parallel histogram;
+// - vtkPETFFeatureHistogram on one process bins the user's OwnedExtent as
+//   vtkETFFeatureHistogram does and writes no setting while executing (same
+//   MTime before and after; a second Update does not execute).
+// The multi-process runs: Testing/MPI (mpiexec -n 2, -n 3) and the ParaView
+// plugin's MPI tests.
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkDummyController.h"
@@ -187,6 +192,44 @@ void TestOneProcessIsSerial()
   }
   ETF_CHECK(same);
 }
+// One process: the user's OwnedExtent is used as given, and an execution
+// writes no setting (the filter's MTime is the same before and after, so a
+// second Update does not execute again).
+void TestSettingsUntouched()
+{
+  auto whole = Piece(Whole, Whole);
+  whole->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  const int owned[6] = { 2, 12, 3, 20, 1, 9 };
+  vtkNew<vtkDummyController> controller;
+  vtkNew<vtkPETFFeatureHistogram> parallel;
+  parallel->SetController(controller);
+  vtkNew<vtkETFFeatureHistogram> serial;
+  for (vtkETFFeatureHistogram* h : { static_cast<vtkETFFeatureHistogram*>(parallel), serial.Get() })
+  {
+    h->SetInputData(whole);
+    h->SetNumberOfBins(32, 24);
+    h->SetOwnedExtent(const_cast<int*>(owned));
+    h->UseOwnedExtentOn();
+  }
+  const vtkMTimeType before = parallel->GetMTime();
+  parallel->Update();
+  serial->Update();
+  ETF_CHECK(parallel->GetMTime() == before && parallel->GetUseOwnedExtent());
+  ETF_CHECK(SameExtent(parallel->GetOwnedExtent(), owned));
+  vtkDataArray* a = parallel->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* b = serial->GetOutput()->GetPointData()->GetScalars();
+  bool same = a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples();
+  double total = 0.0;
+  for (vtkIdType t = 0; same && t < a->GetNumberOfTuples(); ++t)
+  {
+    same = a->GetComponent(t, 0) == b->GetComponent(t, 0);
+    total += a->GetComponent(t, 0);
+  }
+  ETF_CHECK(same && total == 11.0 * 18.0 * 9.0);
+  const vtkMTimeType generated = parallel->GetOutput()->GetUpdateTime();
+  parallel->Update();
+  ETF_CHECK(parallel->GetOutput()->GetUpdateTime() == generated);
+}
 } // namespace
 
 int TestPETFFeatureHistogram(int, char*[])
@@ -194,6 +237,7 @@ int TestPETFFeatureHistogram(int, char*[])
   TestOwnedExtents();
   TestPiecesAddUp();
   TestOneProcessIsSerial();
+  TestSettingsUntouched();
   return ETF_TEST_RESULT();
 }
 

@@ -12,7 +12,8 @@
 // - the same image given whole to every rank (SetInputData: the producer
 //   ignores the piece request): counts still serial, not N-fold;
 // - pieces made by hand with vtkGhostType layers and the last rank empty:
-//   every rank, the empty one too, gets the serial counts;
+//   every rank, the empty one too, gets the serial counts (automatic and user
+//   ranges) and, through vtkPGMMHistogramFilter, the serial ETF set;
 // - an error on one rank (its piece lacks the feature array, or its ghost
 //   array has the wrong type) is an error on every rank, with empty outputs,
 //   no hang (SIGALRM aborts a hung run after 100 s; ctest's TIMEOUT too), for
@@ -36,6 +37,7 @@
 #include "vtkRTAnalyticSource.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "etfMessageObserver.h"
@@ -187,7 +189,7 @@ vtkSmartPointer<vtkImageData> Volume(const int whole[6], const int extent[6], co
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetExtent(const_cast<int*>(extent));
-  image->SetSpacing(1.0, 0.75, 1.25);
+  image->SetSpacing(1.0, 0.5, 2.0);
   vtkNew<vtkFloatArray> values;
   values->SetName("density");
   vtkNew<vtkUnsignedCharArray> ghosts;
@@ -226,6 +228,7 @@ vtkSmartPointer<vtkImageData> HandPiece()
   {
     auto empty = vtkSmartPointer<vtkImageData>::New();
     empty->SetExtent(0, -1, 0, -1, 0, -1);
+    empty->SetSpacing(1.0, 0.5, 2.0); // as a reader gives an empty piece: the volume's geometry
     return empty;
   }
   const int cells = Whole[1] - Whole[0];
@@ -279,6 +282,27 @@ void TestHandPieces()
       fixedRange ? "hand pieces, last rank empty, user range: serial counts on every rank"
                  : "hand pieces, last rank empty, automatic ranges: serial counts on every rank");
   }
+}
+
+// The mixture filter on the hand pieces (whole extent told by the producer):
+// every rank, the empty one too, fits the serial set.
+void TestHandPiecesFit()
+{
+  vtkNew<vtkGMMHistogramFilter> serial;
+  serial->SetInputData(Volume(Whole, Whole, Whole, false));
+  ConfigureFit(serial);
+  serial->Update();
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(HandPiece());
+  producer->SetWholeExtent(const_cast<int*>(Whole));
+  vtkNew<vtkPGMMHistogramFilter> parallel;
+  parallel->SetInputConnection(producer->GetOutputPort());
+  ConfigureFit(parallel);
+  parallel->Update();
+  const std::vector<double> counts = Counts(vtkImageData::SafeDownCast(parallel->GetOutputDataObject(0)));
+  etf_test::Check(OnEveryRank(!counts.empty() && counts == Counts(vtkImageData::SafeDownCast(serial->GetOutputDataObject(0))) &&
+                    SameSet(parallel->GetTransferFunction(), serial->GetTransferFunction(), 1e-9)),
+    "the mixture filter on hand pieces, last rank empty: serial counts and ETF set on every rank");
 }
 
 // One rank's piece is bad: every rank reports an error and has empty outputs.
@@ -373,6 +397,7 @@ int main(int argc, char* argv[])
   TestPipeline(alongZ, 2);
   TestReplicatedInput();
   TestHandPieces();
+  TestHandPiecesFit();
   TestErrorOnOneRank();
   int failures = etf_test::FailureCount(), any = 0;
   controller->AllReduce(&failures, &any, 1, vtkCommunicator::MAX_OP);
