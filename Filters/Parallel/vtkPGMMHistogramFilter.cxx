@@ -34,6 +34,20 @@ vtkMultiProcessController* vtkPGMMHistogramFilter::GetController()
   return this->ParallelHistogram->GetController();
 }
 
+int vtkPGMMHistogramFilter::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The internal histogram gets the piece as a data object: tell it which
+  // extent is the whole volume's (it decides whose the shared planes are).
+  // Pipeline meta-data, so here and not while executing.
+  vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    this->ParallelHistogram->SetGlobalExtent(inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  }
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
+}
+
 int vtkPGMMHistogramFilter::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -56,13 +70,6 @@ int vtkPGMMHistogramFilter::RequestUpdateExtent(
 int vtkPGMMHistogramFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The internal histogram gets the piece as a data object: tell it which
-  // extent is the whole volume's (it decides whose the shared planes are).
-  vtkInformation* inInfo = inputVector[INPUT_DATA]->GetInformationObject(0);
-  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    this->ParallelHistogram->SetGlobalExtent(inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
-  }
   const int ok = this->Superclass::RequestData(request, inputVector, outputVector);
   if (!ok)
   {
