@@ -14,6 +14,8 @@
 // (centre.xy, tau, log tau), the whitening W row-major, (colour.rgb, 0).
 
 vec3 etf_textureSize;    // texels per axis
+vec3 etf_rayStart;       // the first sample's position (texture coordinates)
+float etf_rayStartT;     // g_currentT at the first sample
 vec3 etf_voxelStep;      // one voxel in texture coordinates
 vec2 etf_previousFeature;
 vec3 etf_previousGradient; // gradient at the previous sample (the shading normal's source)

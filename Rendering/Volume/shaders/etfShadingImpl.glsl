@@ -2,6 +2,15 @@
     // one (or this sample alone when point sampled) and composite front to back.
     // A sample that reads a non-finite voxel is transparent: neither it nor a
     // segment that starts or ends at it is composited.
+    // Sample n lies at the ray start + n steps, computed from n, not
+    // accumulated: VTK's loop adds g_dirStep once per sample, and a leap adds
+    // many steps at once, which rounds differently. llvmpipe quantises the
+    // texel weights (8 bits for 8-bit textures), so a ~1e-5 texture
+    // coordinate difference can change a fetch, and on a sharp ETF over a
+    // steep edge that changed pixels by up to 0.41 between skipping on and
+    // off. With the position a function of n only, a leap lands exactly
+    // where the samples without skipping lie.
+    g_dataPos = etf_rayStart + (g_currentT - etf_rayStartT) * g_dirStep;
     if (!g_skip)
     {
       vec3 etf_sampleGradient;

@@ -1,4 +1,7 @@
-  // Per-ray set-up of the ETF ray loop.
+  // Per-ray set-up of the ETF ray loop. Sample n lies at etf_rayStart + n
+  // g_dirStep (see etfShadingImpl.glsl).
+  etf_rayStart = g_dataPos;
+  etf_rayStartT = g_currentT;
   etf_textureSize = vec3(textureSize(in_volume[0], 0));
   etf_voxelStep = 1.0 / etf_textureSize;
   etf_segmentLength = length(g_dirStep * etf_textureSize * in_cellSpacing[0]);

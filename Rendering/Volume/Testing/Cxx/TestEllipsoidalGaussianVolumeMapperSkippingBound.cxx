@@ -1,0 +1,150 @@
+// Empty-space skipping keeps the image within its bound (1/256 of optical
+// depth per ray, so at most 1/256 per channel; the 8-bit read-back adds one
+// rounding level) on the full Engine (Data/engine_ct.nhdr) with:
+// - one narrow ETF only (the first visible default suggestion of
+//   vtkGMMHistogramFilter with a 1-bin value standard deviation, peak opacity
+//   0.95): while a leap moved the sample position by many steps at once
+//   (rounding differently from VTK's one-step additions, which llvmpipe's
+//   8-bit texel weights turn into different fetches), skipping changed this
+//   view by up to 0.141 (ANALYTIC) and 0.412 (POINT_SAMPLED);
+// - the default suggestions' visible ETFs.
+// Both with ANALYTIC and POINT_SAMPLED (their leaps remove different samples).
+#include "etfMapperTestScene.h"
+#include "etfTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkGMMHistogramFilter.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+const double Tolerance = 1.0 / 256.0 + 1.0 / 255.0 + 1e-6;
+
+std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == flag)
+    {
+      return argv[i + 1];
+    }
+  }
+  return fallback;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string dataDir = Argument(argc, argv, "-D", "Data");
+  vtkNew<vtkNrrdReader> reader;
+  reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (image->GetNumberOfPoints() == 0)
+  {
+    std::printf("engine_ct.nhdr not readable in %s\n", dataDir.c_str());
+    return 1;
+  }
+  vtkNew<vtkGMMHistogramFilter> fit;
+  fit->SetInputData(image);
+  fit->Update();
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> suggested;
+  suggested->DeepCopy(fit->GetTransferFunction());
+
+  // Only the first visible suggestion, narrowed to one histogram bin along
+  // the value axis.
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> narrow;
+  narrow->DeepCopy(suggested);
+  double range[2];
+  image->GetScalarRange(range);
+  bool first = true;
+  for (int j = 0; j < narrow->GetNumberOfFunctions(); ++j)
+  {
+    if (narrow->GetVisibility(j) && first)
+    {
+      double cov[3];
+      narrow->GetCovariance(j, cov);
+      const double bin = (range[1] - range[0]) / 256.0;
+      const double sharp[3] = { bin * bin, 0.0, cov[2] };
+      narrow->SetCovariance(j, sharp);
+      narrow->SetPeakOpacity(j, 0.95);
+      first = false;
+    }
+    else
+    {
+      narrow->SetVisibility(j, false);
+    }
+  }
+  ETF_CHECK(!first);
+
+  const int size = 256;
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(0.5);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(1.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30.0);
+  renderer->GetActiveCamera()->Elevation(20.0);
+  renderer->ResetCameraClippingRange();
+  auto grab = [&]() {
+    window->Render();
+    vtkNew<vtkFloatArray> pixels;
+    window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, pixels);
+    return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * size * size);
+  };
+  for (vtkEllipsoidalGaussianTransferFunction* set : { narrow.Get(), suggested.Get() })
+  {
+    const char* name = set == narrow.Get() ? "one narrow ETF" : "default suggestions";
+    mapper->SetTransferFunction(set);
+    for (int mode :
+      { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED })
+    {
+      mapper->SetIntegrationMode(mode);
+      mapper->EmptySpaceSkippingOff();
+      const std::vector<float> exact = grab();
+      mapper->EmptySpaceSkippingOn();
+      const std::vector<float> skipped = grab();
+      const int* counts = mapper->GetBlockCounts();
+      const int total = counts[0] * counts[1] * counts[2];
+      const int active = mapper->GetNumberOfActiveBlocks();
+      const double difference = etf_test::MaxDifference(skipped, exact);
+      std::printf("Engine, %s, %s: skipping on vs off max %.5f (tolerance %.5f), %d of %d blocks "
+                  "active, alpha max %.3f\n",
+        name, mapper->GetIntegrationModeAsString(), difference, Tolerance, active, total,
+        etf_test::MaxAlpha(exact));
+      ETF_CHECK(difference <= Tolerance);
+      ETF_CHECK(etf_test::MaxAlpha(exact) > 0.05); // something is drawn
+      if (set == narrow.Get())
+      {
+        ETF_CHECK(active < total); // something is skipped
+      }
+    }
+  }
+  window->RemoveRenderer(renderer);
+  return ETF_TEST_RESULT();
+}
