@@ -829,6 +829,11 @@ void ManyFunctions(Bench& bench, std::ofstream& csv)
   }
 }
 
+// Skipping off vs on: two alternating rounds (off, on, off, on) of the
+// orbit's views, the median frame of each setting over both rounds; the
+// largest pixel difference (float read-back unless --8bit) between the two
+// in the first view, in [0, 1] and in 8-bit grey levels (the per-ray budget
+// guarantees at most 1/256, i.e. below one level).
 void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv,
   int mode = vtkEllipsoidalGaussianVolumeMapper::ANALYTIC)
 {
@@ -836,29 +841,45 @@ void Skipping(Bench& bench, const Dataset& d, std::ofstream& csv,
   bench.Mapper->SetTransferFunction(d.Functions);
   bench.Mapper->SetIntegrationMode(mode);
   bench.Mapper->SetSampleDistance(0.5 * d.Voxel);
-  double t[2];
+  std::vector<double> times[2];
   vtkSmartPointer<vtkFloatArray> image[2];
-  for (int on = 0; on < 2; ++on)
+  for (int round = 0; round < 2; ++round)
   {
-    bench.Mapper->SetEmptySpaceSkipping(on != 0);
-    t[on] = MedianOrbit(bench);
-    // The same view for both, to check that skipping keeps the image.
-    bench.View(0);
-    bench.Window->Render();
-    image[on] = bench.Pixels();
+    for (int on = 0; on < 2; ++on)
+    {
+      bench.Mapper->SetEmptySpaceSkipping(on != 0);
+      bench.View(0);
+      bench.Window->Render(); // the shader switch, not timed
+      for (int v = 0; v < bench.Opt.Views; ++v)
+      {
+        bench.View(v);
+        times[on].push_back(bench.TimedRender());
+      }
+      if (round == 0)
+      {
+        // The same view for both, to check that skipping keeps the image.
+        bench.View(0);
+        bench.Window->Render();
+        image[on] = bench.Pixels();
+      }
+    }
   }
+  const double t[2] = { Median(times[0]), Median(times[1]) };
   const int n = bench.Opt.ImageSize;
   const double difference = etf_test::ComparePixels(image[0], image[1], n, n, 4).Maximum;
   int counts[3];
   bench.Mapper->GetBlockCounts(counts);
-  std::printf("\n%s, %s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx, %d of %d "
-              "blocks active, max |on - off| %.4f)\n",
+  const int blocks = counts[0] * counts[1] * counts[2];
+  const int active = bench.Mapper->GetNumberOfActiveBlocks();
+  const int empty = bench.Mapper->GetNumberOfEmptyBlocks();
+  std::printf("\n%s, %s: empty-space skipping off %.4f s, on %.4f s (speed-up %.2fx; of %d "
+              "blocks %d active (bound over the diagonal > 1/256), %d empty (bound 0); max "
+              "|on - off| %.5f = %.2f grey levels)\n",
     d.Name.c_str(), bench.Mapper->GetIntegrationModeAsString(), t[0], t[1],
-    t[1] > 0 ? t[0] / t[1] : 0.0,
-    bench.Mapper->GetNumberOfActiveBlocks(), counts[0] * counts[1] * counts[2], difference);
+    t[1] > 0 ? t[0] / t[1] : 0.0, blocks, active, empty, difference, 255.0 * difference);
   csv << d.Name << "," << bench.Mapper->GetIntegrationModeAsString() << "," << t[0] << ","
-      << t[1] << "," << difference << "," << bench.Mapper->GetNumberOfActiveBlocks() << ","
-      << counts[0] * counts[1] * counts[2] << "\n";
+      << t[1] << "," << (t[1] > 0 ? t[0] / t[1] : 0.0) << "," << difference << ","
+      << 255.0 * difference << "," << active << "," << empty << "," << blocks << "\n";
   csv.flush();
 }
 
@@ -898,7 +919,7 @@ void SkippingRows(Bench& bench, const std::vector<Dataset>& datasets, std::ofstr
 
 // Skipping on the main job's default suggestions (vtkGMMHistogramFilter's
 // defaults, background ETFs hidden) on the full-resolution Engine and tooth,
-// for ANALYTIC and ADAPTIVE, two rounds each (on/off alternate inside one).
+// for ANALYTIC and ADAPTIVE (on/off alternate inside Skipping).
 void SkippingDefaultSuggestions(Bench& bench, std::ofstream& csv)
 {
   for (const char* name : { "engine", "tooth" })
@@ -913,13 +934,10 @@ void SkippingDefaultSuggestions(Bench& bench, std::ofstream& csv)
     }
     std::printf("\n%s: %d ETFs, %d visible\n", d.Name.c_str(), d.Functions->GetNumberOfFunctions(),
       visible);
-    for (int round = 0; round < 2; ++round)
+    for (int mode :
+      { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE })
     {
-      for (int mode :
-        { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE })
-      {
-        Skipping(bench, d, csv, mode);
-      }
+      Skipping(bench, d, csv, mode);
     }
   }
 }
@@ -1243,7 +1261,8 @@ int main(int argc, char* argv[])
   bench.UseFloatFramebuffer(options.Float);
   const std::string out = options.OutputDirectory + "/";
   const std::string skippingHeader =
-    "dataset,mode,skipping_off_s,skipping_on_s,max_abs_difference,active_blocks,blocks\n";
+    "dataset,mode,skipping_off_s,skipping_on_s,speed_up,max_abs_difference,max_grey_levels,"
+    "active_blocks,empty_blocks,blocks\n";
   if (options.SkippingOnly)
   {
     std::ofstream skipping(out + "rendering_skipping.csv");

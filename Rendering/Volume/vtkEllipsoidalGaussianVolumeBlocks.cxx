@@ -22,7 +22,7 @@ int vtkEllipsoidalGaussianVolumeBlocks::GetNumberOfBlocks() const
 
 bool vtkEllipsoidalGaussianVolumeBlocks::IsActive(int block) const
 {
-  return ((this->Words[block / 32] >> (block % 32)) & 1) != 0;
+  return this->GetExtinction(block) * this->BlockDiagonal > this->RayDepth;
 }
 
 //------------------------------------------------------------------------------
@@ -60,7 +60,7 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
   auto countFor = [&](int b, int axis) { return std::max(1, (dims[axis] - 1 + b - 1) / b); };
   while (static_cast<long long>(countFor(this->BlockSize, 0)) * countFor(this->BlockSize, 1) *
       countFor(this->BlockSize, 2) >
-    32LL * MaximumWords)
+    32768LL)
   {
     this->BlockSize *= 2;
   }
@@ -191,59 +191,77 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
-  const std::vector<Gaussian>& gaussians, double opticalDepth)
+  const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth)
 {
-  std::fill(this->Words.begin(), this->Words.end(), 0);
+  this->RayDepth = rayDepth;
   this->ActiveBlocks = 0;
+  this->EmptyBlocks = 0;
   this->DroppedListEntries = 0;
   this->ListEntries = 0;
   const int nb = this->GetNumberOfBlocks();
   const int count = std::min(static_cast<int>(gaussians.size()), MaximumListFunctions);
   this->Lists.assign(2 * static_cast<size_t>(nb), 0u);
+  this->ExtinctionTexels.assign(2 * static_cast<size_t>(nb), 0.0f);
   std::vector<double> bounds(count);
   std::vector<int> order(count);
   for (int block = 0; block < nb; ++block)
   {
     if (this->Empty[block])
     {
+      ++this->EmptyBlocks; // kappa_b = 0: nothing to draw here
       continue;
     }
     const float* box = this->GetBox(block);
     const double lo[2] = { box[0], box[2] };
     const double hi[2] = { box[1], box[3] };
-    double depth = 0.0;
+    double kappa = 0.0;
     for (int j = 0; j < count; ++j)
     {
       const Gaussian& g = gaussians[j];
-      bounds[j] =
-        g.Tau * this->BlockDiagonal * etf::MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
-      depth += bounds[j];
+      bounds[j] = g.Tau * etf::MaximumGaussianOverBox(g.Center, g.Whitening, lo, hi);
+      kappa += bounds[j];
     }
-    if (!(depth > opticalDepth))
+    // Rounded up to float: the shader's charge must not be below the bound.
+    float* texel = &this->ExtinctionTexels[2 * static_cast<size_t>(block)];
+    texel[0] = std::nextafter(static_cast<float>(kappa), std::numeric_limits<float>::max());
+    if (!(kappa > 0.0))
     {
-      continue; // every ETF dropped: the block is skipped
+      texel[0] = 0.0f;
+      ++this->EmptyBlocks;
+      continue; // every ETF dropped: the list stays empty
     }
-    this->Words[block / 32] |= static_cast<int>(1u << (block % 32));
-    ++this->ActiveBlocks;
-    // Drop the smallest bounds while their sum stays within the budget.
+    if (kappa * this->BlockDiagonal > rayDepth)
+    {
+      ++this->ActiveBlocks;
+    }
+    // The list: drop the smallest bounds while their sum over the block's
+    // diagonal stays within listDepth.
     for (int j = 0; j < count; ++j)
     {
       order[j] = j;
     }
     std::sort(order.begin(), order.end(), [&](int a, int b) { return bounds[a] < bounds[b]; });
     double dropped = 0.0;
+    int droppedEntries = 0;
     unsigned int* list = &this->Lists[2 * static_cast<size_t>(block)];
     for (int j : order)
     {
-      if (dropped + bounds[j] <= opticalDepth)
+      if ((dropped + bounds[j]) * this->BlockDiagonal <= listDepth)
       {
         dropped += bounds[j];
-        ++this->DroppedListEntries;
+        ++droppedEntries;
         continue;
       }
       list[j / 32] |= 1u << (j % 32);
       ++this->ListEntries;
     }
+    if (list[0] | list[1])
+    {
+      this->DroppedListEntries += droppedEntries; // an empty list drops every ETF
+    }
+    texel[1] = dropped > 0.0
+      ? std::nextafter(static_cast<float>(dropped), std::numeric_limits<float>::max())
+      : 0.0f;
   }
 
   // RGBA8 texels, two per block along x.

@@ -18,17 +18,26 @@
  * (GetNumberOfNonFiniteValues), so that count costs no second pass. A block
  * with no finite feature at all is never active.
  *
- * A block is active when sum_j tau_j diag max_{box} g_j exceeds the optical
- * depth given to ComputeActiveFlags (g_j the ETF's Gaussian, its box maximum from etf::MaximumGaussianOverBox
- * of Core/BoxBound.h, diag the block's
- * world diagonal: the longest chord a ray can skip through it).
+ * Skipping charges each ray exactly (see etfShadingImpl.glsl): the pass that
+ * follows an ETF change gives each block its extinction bound
+ * kappa_b = sum_j tau_j max_{box} g_j (per world unit; g_j the ETF's Gaussian,
+ * its box maximum from etf::MaximumGaussianOverBox of Core/BoxBound.h), an
+ * upper bound of the extinction at every sample and along every segment
+ * inside the block. A ray leaps over the samples or segments inside a block
+ * only while the optical depth it has skipped so far plus kappa_b times the
+ * length it leaps stays within the per-ray budget (1/256): no ray ever loses
+ * more than the budget, wherever the budget goes. A block with kappa_b = 0 is
+ * always leapt. GetExtinctionTexels() holds the bounds for the shader.
  *
  * The same pass gives each block its list of ETFs (a mask of 64 bits, two
- * words): the ETFs with the smallest bounds tau_j diag max_{box} g_j are
- * dropped from it while the sum of the dropped bounds stays at or below the
- * per-block optical depth, so a ray that evaluates only a block's list loses
- * no more than it would lose by skipping the block (an inactive block is one
- * whose list is empty).
+ * words): the ETFs with the smallest bounds tau_j diag max_{box} g_j (diag
+ * the block's world diagonal, the longest chord through it) are dropped from
+ * it while the sum of the dropped bounds stays at or below the list depth
+ * given to ComputeActiveFlags. The extinction the list drops (per world
+ * unit) is the second component of the block's extinction texel: a ray uses
+ * the list only when that, times the length it evaluates with the list, also
+ * fits in what is left of its budget (and all ETFs otherwise), so lists keep
+ * the same per-ray guarantee.
  */
 #ifndef vtkEllipsoidalGaussianVolumeBlocks_h
 #define vtkEllipsoidalGaussianVolumeBlocks_h
@@ -44,9 +53,6 @@ class vtkImageData;
 class vtkEllipsoidalGaussianVolumeBlocks
 {
 public:
-  /** The most 32-bit words of block flags (the shader's uniform array size). */
-  static constexpr int MaximumWords = 1024;
-
   struct Gaussian
   {
     double Center[2];
@@ -61,8 +67,14 @@ public:
    */
   bool Update(vtkImageData* input, vtkDataArray* scalars, bool twoFields, const int components[2]);
 
-  /** Set the active flags and the ETF lists for these Gaussians; opticalDepth is the per-block bound. */
-  void ComputeActiveFlags(const std::vector<Gaussian>& gaussians, double opticalDepth);
+  /**
+   * Set the blocks' extinction bounds and ETF lists for these Gaussians.
+   * rayDepth is the per-ray budget (a block is counted active when kappa_b
+   * diag exceeds it); listDepth the most bound (tau_j diag max g_j summed)
+   * a list may drop.
+   */
+  void ComputeActiveFlags(
+    const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth);
 
   /** The most Gaussians a list holds (two 32-bit words). */
   static constexpr int MaximumListFunctions = 64;
@@ -89,9 +101,14 @@ public:
   /** Values read by the last rebuild (voxels times components read). */
   vtkIdType GetNumberOfValues() const { return this->Values; }
   int GetNumberOfBlocks() const;
+  /** Blocks with kappa_b diag above the per-ray budget: no ray leaps one whole along its diagonal. */
   int GetNumberOfActiveBlocks() const { return this->ActiveBlocks; }
-  /** Always MaximumWords words; bit (i % 32) of word i / 32 is block i. */
-  const std::vector<int>& GetActiveWords() const { return this->Words; }
+  /** Blocks with kappa_b = 0 (no drawn ETF reaches them, or no finite feature): always leapt. */
+  int GetNumberOfEmptyBlocks() const { return this->EmptyBlocks; }
+  /** kappa_b (world units^-1) of a block, all drawn ETFs. */
+  float GetExtinction(int block) const { return this->ExtinctionTexels[2 * static_cast<std::size_t>(block)]; }
+  /** Two floats per block, x fastest: kappa_b and the extinction its list drops (an RG32F texture of nx x ny x nz). */
+  const std::vector<float>& GetExtinctionTexels() const { return this->ExtinctionTexels; }
   /** Feature box of a block: (min0, max0, min1, max1). */
   const float* GetBox(int block) const { return &this->Boxes[4 * block]; }
   bool IsActive(int block) const;
@@ -111,8 +128,10 @@ private:
   int Counts[3] = { 0, 0, 0 };
   double BlockDiagonal = 0.0;
   int ActiveBlocks = 0;
+  int EmptyBlocks = 0;
+  double RayDepth = 0.0;
   std::vector<float> Boxes;
-  std::vector<int> Words = std::vector<int>(MaximumWords, 0);
+  std::vector<float> ExtinctionTexels;
   std::vector<unsigned int> Lists;
   std::vector<unsigned char> ListTexels;
   vtkIdType DroppedListEntries = 0;

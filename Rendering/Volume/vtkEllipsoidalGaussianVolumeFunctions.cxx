@@ -152,8 +152,6 @@ void vtkEllipsoidalGaussianVolumeFunctions::SetUniforms(vtkUniforms* uniforms,
   }
   if (blocks)
   {
-    const std::vector<int>& words = blocks->GetActiveWords();
-    uniforms->SetUniform1iv("etf_blockWords", static_cast<int>(words.size()), words.data());
     int counts[3];
     blocks->GetBlockCounts(counts);
     const float blockCount[3] = { static_cast<float>(counts[0]), static_cast<float>(counts[1]),
@@ -163,16 +161,17 @@ void vtkEllipsoidalGaussianVolumeFunctions::SetUniforms(vtkUniforms* uniforms,
   }
   else
   {
-    RemoveUniforms(uniforms, { "etf_blockWords", "etf_blockCount", "etf_blockSize" });
+    RemoveUniforms(uniforms, { "etf_blockCount", "etf_blockSize" });
   }
 }
 
 //------------------------------------------------------------------------------
 int vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(bool erfTable, bool blocks)
 {
-  // etf_functions, etf_count, etf_texelCorrection; the table; words, counts, size.
+  // etf_functions, etf_count, etf_texelCorrection; the table; block counts, size
+  // (the blocks' bounds and lists are textures).
   return 4 * 3 * MaximumFunctions + 2 + (erfTable ? ErfTableSize : 0) +
-    (blocks ? vtkEllipsoidalGaussianVolumeBlocks::MaximumWords + 4 : 0);
+    (blocks ? 4 : 0);
 }
 
 //------------------------------------------------------------------------------

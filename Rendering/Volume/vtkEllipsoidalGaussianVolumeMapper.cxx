@@ -73,6 +73,10 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   // superclass's render.
   vtkSmartPointer<vtkTextureObject> ListTexture;
   bool ListsUploaded = false;
+  // The blocks' extinction bounds (kappa_b, and what the list drops) as an
+  // RG32F texture of (nx, ny, nz) texels, uploaded and bound the same way.
+  vtkSmartPointer<vtkTextureObject> ExtinctionTexture;
+  bool ExtinctionUploaded = false;
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
   int UniformComponents = 0;
@@ -244,6 +248,11 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfActiveBlocks()
   return this->Impl->Blocks.GetNumberOfActiveBlocks();
 }
 
+int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfEmptyBlocks()
+{
+  return this->Impl->Blocks.GetNumberOfEmptyBlocks();
+}
+
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfRenderedFunctions()
 {
   return this->Impl->Functions.GetCount();
@@ -270,7 +279,7 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
   return vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(
     this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping) +
-    (this->UsesBlockLists() ? 1 : 0) +
+    (this->EmptySpaceSkipping ? 1 : 0) + (this->UsesBlockLists() ? 1 : 0) +
     (this->Impl->Shade ? vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents() : 0);
 }
 
@@ -461,12 +470,16 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
       auto& g = gaussians[j];
       impl.Functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
     }
+    // The per-ray budget is exact (the shader charges each leap); a list may
+    // drop a uniform share of it per block (a ray crosses fewer blocks than
+    // nx + ny + nz), and the shader charges that too.
     const int* counts = impl.Blocks.GetBlockCounts();
-    impl.Blocks.ComputeActiveFlags(
-      gaussians, SkippingOpticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
+    impl.Blocks.ComputeActiveFlags(gaussians, SkippingOpticalDepth,
+      SkippingOpticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
     impl.LastFlagged = impl.Functions;
     impl.FlagsValid = true;
     impl.ListsUploaded = false;
+    impl.ExtinctionUploaded = false;
     if (this->UsesBlockLists())
     {
       this->UploadBlockLists(ren);
@@ -482,6 +495,14 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   if (!this->UsesBlockLists())
   {
     vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockMasks" });
+  }
+  if (this->EmptySpaceSkipping && !impl.ExtinctionUploaded)
+  {
+    this->UploadBlockExtinction(ren);
+  }
+  if (!this->EmptySpaceSkipping)
+  {
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockExtinction" });
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
@@ -525,13 +546,25 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
     // sampler as the int custom uniform etf_blockMasks, which VTK sets on
     // every frame (see vtkEllipsoidalGaussianVolumeShader).
     vtkTextureObject* lists = this->UsesBlockLists() ? impl.ListTexture.Get() : nullptr;
+    vtkTextureObject* extinction =
+      this->EmptySpaceSkipping && impl.ExtinctionUploaded ? impl.ExtinctionTexture.Get() : nullptr;
     if (lists)
     {
       lists->Activate();
       vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
         "etf_blockMasks", lists->GetTextureUnit());
     }
+    if (extinction)
+    {
+      extinction->Activate();
+      vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
+        "etf_blockExtinction", extinction->GetTextureUnit());
+    }
     this->Superclass::GPURender(ren, vol);
+    if (extinction)
+    {
+      extinction->Deactivate();
+    }
     if (lists)
     {
       lists->Deactivate();
@@ -586,12 +619,49 @@ void vtkEllipsoidalGaussianVolumeMapper::UploadBlockLists(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::UploadBlockExtinction(vtkRenderer* ren)
+{
+  Internals& impl = *this->Impl;
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return;
+  }
+  if (!impl.ExtinctionTexture)
+  {
+    impl.ExtinctionTexture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  vtkTextureObject* texture = impl.ExtinctionTexture;
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int* counts = impl.Blocks.GetBlockCounts();
+  const std::vector<float>& texels = impl.Blocks.GetExtinctionTexels();
+  if (!texture->Create3DFromRaw(counts[0], counts[1], counts[2], 2, VTK_FLOAT,
+        const_cast<float*>(texels.data())))
+  {
+    vtkErrorMacro(<< "Cannot upload the block extinction bounds (" << counts[0] << " x "
+                  << counts[1] << " x " << counts[2] << " RG32F texels).");
+    return;
+  }
+  impl.ExtinctionUploaded = true;
+}
+
+//------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   if (this->Impl->ListTexture)
   {
     this->Impl->ListTexture->ReleaseGraphicsResources(window);
     this->Impl->ListsUploaded = false;
+  }
+  if (this->Impl->ExtinctionTexture)
+  {
+    this->Impl->ExtinctionTexture->ReleaseGraphicsResources(window);
+    this->Impl->ExtinctionUploaded = false;
   }
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -657,6 +727,7 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "BlockSize: " << impl.Blocks.GetBlockSize() << "\n";
   os << indent << "BlockCounts: " << counts[0] << " " << counts[1] << " " << counts[2] << "\n";
   os << indent << "ActiveBlocks: " << impl.Blocks.GetNumberOfActiveBlocks() << "\n";
+  os << indent << "EmptyBlocks: " << impl.Blocks.GetNumberOfEmptyBlocks() << "\n";
   os << indent << "NonFiniteValues: " << impl.Blocks.GetNumberOfNonFiniteValues() << "\n";
   os << indent << "UniformComponents: " << impl.UniformComponents << " (GL limit "
      << impl.UniformLimit << ")\n";

@@ -183,9 +183,12 @@ public:
   vtkGetMacro(AdaptiveThreshold, double);
 
   /**
-   * Empty-space skipping over blocks of voxels whose feature bounding box no
-   * visible ETF can reach (initial value: on). The optical depth skipped along
-   * any ray is below GetSkippingOpticalDepthBound(). Rebuilds the shader.
+   * Empty-space skipping over blocks of voxels (initial value: on). Each
+   * block has an upper bound of the drawn ETFs' extinction over its feature
+   * bounding box; a ray leaps over a block while the optical depth it has
+   * skipped, these bounds times the lengths leapt, stays within
+   * GetSkippingOpticalDepthBound(), so the image changes by at most that
+   * (1/256) per channel. Rebuilds the shader.
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
   /** Whether empty-space skipping is on. */
@@ -199,10 +202,11 @@ public:
    * Per-block ETF lists (with EmptySpaceSkipping; initial value: off): each
    * block keeps a mask of the drawn ETFs that can contribute in it, from the
    * same exact box bound as the skipping (the ETFs with the smallest bounds
-   * are dropped while their sum stays within the per-block budget, so the
-   * total optical depth dropped along a ray stays below
-   * GetSkippingOpticalDepthBound()), and a sample evaluates only its block's
-   * list. The masks are an RGBA8 texture; an ETF edit recomputes and uploads
+   * are dropped while their sum over the block's diagonal stays within a
+   * per-block share of GetSkippingOpticalDepthBound()), and a sample
+   * evaluates only its block's list. A ray charges what a list drops to the
+   * same per-ray budget as its leaps (and evaluates every ETF in a block
+   * whose list it cannot afford), so the bound holds with lists too. The masks are an RGBA8 texture; an ETF edit recomputes and uploads
    * them (no shader build, no volume upload). Rebuilds the shader.
    */
   vtkSetMacro(BlockFunctionLists, bool);
@@ -260,8 +264,15 @@ public:
   int* GetBlockCounts() VTK_SIZEHINT(3);
   /** The number of blocks along each axis, copied into counts. */
   void GetBlockCounts(int counts[3]);
-  /** Blocks some drawn ETF may reach (the rest are skipped), at the last render. */
+  /**
+   * Blocks whose extinction bound over the block's diagonal exceeds
+   * GetSkippingOpticalDepthBound(), at the last render: no ray can leap one
+   * whole along its diagonal (rays still leap short chords through them
+   * while their budget lasts). The others are leapt while a ray's budget lasts.
+   */
   int GetNumberOfActiveBlocks();
+  /** Blocks with a zero extinction bound (always leapt), at the last render. */
+  int GetNumberOfEmptyBlocks();
   /** ETFs sent to the shader at the last render (visible, opacity > 0, at most 64). */
   int GetNumberOfRenderedFunctions();
   /** The transfer function index of the i-th ETF sent at the last render. */
@@ -313,6 +324,7 @@ private:
   bool PrepareRender(vtkRenderer* ren, vtkVolume* vol);
   bool UsesBlockLists() const;
   void UploadBlockLists(vtkRenderer* ren);
+  void UploadBlockExtinction(vtkRenderer* ren);
   void CountUploads();
 
   struct Internals;

@@ -93,12 +93,19 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   // int custom uniform etf_blockMasks (the texture unit, set by VTK on every
   // frame, build frames included) reaches the sampler through
   // glGetUniformLocation("etf_blockMasks").
-  this->Code[CUSTOM_UNIFORMS_DEC] = lists
-    ? std::string("uniform sampler3D etf_blockMasks;\n"
-                  "#define etf_blockMasks etf_blockMasksUnitAsDeclaredByVTK\n"
-                  "//VTK::CustomUniforms::Dec\n"
-                  "#undef etf_blockMasks\n")
-    : std::string("//VTK::CustomUniforms::Dec\n");
+  // The blocks' extinction bounds (with skipping) reach their sampler the same way.
+  std::string samplers, renames, undefs;
+  for (const char* name : { "etf_blockMasks", "etf_blockExtinction" })
+  {
+    const bool used = std::string(name) == "etf_blockMasks" ? lists : c.Skipping;
+    if (used)
+    {
+      samplers += std::string("uniform sampler3D ") + name + ";\n";
+      renames += std::string("#define ") + name + " " + name + "UnitAsDeclaredByVTK\n";
+      undefs += std::string("#undef ") + name + "\n";
+    }
+  }
+  this->Code[CUSTOM_UNIFORMS_DEC] = samplers + renames + "//VTK::CustomUniforms::Dec\n" + undefs;
 }
 
 //------------------------------------------------------------------------------

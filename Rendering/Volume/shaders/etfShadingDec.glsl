@@ -5,7 +5,7 @@
 // gradient magnitude), ETF_SHADE (gradient shading of the colour: the
 // functions of etfLighting.glsl), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the
 // texture components of the two axes), ETF_SKIPPING (empty-space skipping over a block
-// grid), ETF_BLOCK_LISTS (with skipping: each block's list of the ETFs that can
+// grid; the blocks' extinction bounds in the RG32F texture etf_blockExtinction), ETF_BLOCK_LISTS (with skipping: each block's list of the ETFs that can
 // contribute there, a 64-bit mask in the RGBA8 texture etf_blockMasks, and
 // only those are evaluated), ETF_MAX_FUNCTIONS, ETF_ERF_TABLE_SIZE, ETF_ERF_TABLE_RANGE, and the
 // functions of etfSegmentIntegral.glsl. The uniforms etf_* are the mapper's
@@ -29,6 +29,13 @@ float etf_segmentLength; // world length of one ray step
 float etf_logSegmentLength;
 #ifdef ETF_SKIPPING
 float etf_blockStepsLeft; // whole steps left inside the current active block
+// Optical depth a ray may skip: GetSkippingOpticalDepthBound(). Removing
+// optical depth delta from a ray changes its pixel by at most delta per
+// channel (a removed contribution of opacity a = 1 - exp(-d) changes the
+// composite by a (c - C_behind), |c - C_behind| <= 1, and a <= d), so the
+// image with skipping is within 1/256 of the one without.
+#define ETF_SKIPPING_BUDGET (1.0 / 256.0)
+float etf_skippedDepth; // the bound of the optical depth this ray has skipped so far
 #endif
 #ifdef ETF_BLOCK_LISTS
 uvec2 etf_blockList; // the ETFs of the current active block (bit j: ETF 32 w + j in word w)
@@ -353,8 +360,10 @@ void etf_compositeSegment(vec2 f, vec2 b, vec3 gradient)
 
 #ifdef ETF_SKIPPING
 // Empty-space skipping. The block grid covers voxel coordinates
-// v = p * textureSize - 0.5 in blocks of etf_blockSize voxels; a set bit in
-// etf_blockWords marks a block some visible ETF may reach.
+// v = p * textureSize - 0.5 in blocks of etf_blockSize voxels; texel b of
+// etf_blockExtinction holds block b's extinction bound kappa_b (per world
+// unit, every drawn ETF) and, with ETF_BLOCK_LISTS, the part of it its list
+// drops.
 ivec3 etf_blockOf(vec3 p)
 {
   vec3 v = p * etf_textureSize - 0.5;
@@ -362,12 +371,9 @@ ivec3 etf_blockOf(vec3 p)
   return ivec3(b);
 }
 
-bool etf_blockActive(ivec3 b)
+vec2 etf_readBlockExtinction(ivec3 b)
 {
-  ivec3 n = ivec3(etf_blockCount);
-  int index = b.x + n.x * (b.y + n.y * b.z);
-  int word = etf_blockWords[index / 32];
-  return ((word >> (index - 32 * (index / 32))) & 1) != 0;
+  return texelFetch(etf_blockExtinction, b, 0).rg;
 }
 
 // Whole ray steps that keep p inside block b (0 if none): moving by them

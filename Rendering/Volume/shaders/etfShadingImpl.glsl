@@ -41,9 +41,9 @@
       etf_hasPrevious = etf_valid;
 #endif
 #ifdef ETF_SKIPPING
-      // The block flag is read only when the sample enters a new block (a
-      // uniform array lookup per sample costs more than it saves on llvmpipe):
-      // inside an active block the remaining whole steps are counted down.
+      // The block's bound is read only when the sample enters a new block (a
+      // read per sample costs more than it saves on llvmpipe): inside a
+      // block the ray does not leap, the remaining whole steps are counted down.
       etf_blockStepsLeft -= 1.0;
       // A loop run at most once, not an if: llvmpipe runs an if's body for
       // every SIMD lane group (masked), but leaves a loop no lane enters.
@@ -51,37 +51,52 @@
       {
         ivec3 etf_block = etf_blockOf(g_dataPos);
         float etf_steps = etf_stepsInsideBlock(g_dataPos, etf_block);
-#ifdef ETF_BLOCK_LISTS
-        // The list is the flag too: an inactive block's list is empty.
-        etf_blockList = etf_readBlockList(etf_block);
-        if ((etf_blockList.x | etf_blockList.y) != 0u)
+        vec2 etf_kappa = etf_readBlockExtinction(etf_block);
+        // A leap of L steps from sample i removes, in point sampling, the
+        // samples i+1 .. i+L (each of weight one step length); in the
+        // segment modes it lands one step short and lets the next iteration
+        // fetch the landing sample's features as the new previous ones
+        // without compositing (etf_hasPrevious = false: no feature fetch in
+        // this branch, which llvmpipe would pay on every sample), so it
+        // removes the L + 1 segments from i to i+L+1. Either way every
+        // removed sample or segment lies inside this block (i+L+1 <= i+steps
+        // in the segment modes), where the extinction is at most kappa_b:
+        // the optical depth removed is at most kappa_b * removed steps *
+        // step length, the charge.
+#if ETF_MODE == 2
+        float etf_leap = etf_steps;
 #else
-        if (etf_blockActive(etf_block))
+        float etf_leap = etf_steps - 1.0;
 #endif
+        etf_leap = min(etf_leap, max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
+#if ETF_MODE == 2
+        float etf_removed = etf_leap;
+#else
+        float etf_removed = etf_leap + 1.0;
+#endif
+        float etf_charge = etf_kappa.x * etf_removed * etf_segmentLength;
+        if (etf_leap >= 1.0 && etf_skippedDepth + etf_charge <= ETF_SKIPPING_BUDGET)
         {
-          etf_blockStepsLeft = etf_steps;
+          etf_skippedDepth += etf_charge;
+          g_dataPos += etf_leap * g_dirStep; // the next sample's position is recomputed from g_currentT
+          g_currentT += etf_leap;
+          etf_hasPrevious = false;
+          etf_blockStepsLeft = 0.0;
         }
         else
         {
-          // Leap to the last sample inside this inactive block; the segments
-          // jumped over lie inside it and carry less than the skipping bound.
-          // The segment modes land one step short and let the next iteration
-          // fetch the last sample's features as the new previous ones without
-          // compositing (etf_hasPrevious = false): no feature fetch in this
-          // branch, which llvmpipe would pay on every sample (masked SIMD).
-#if ETF_MODE == 2
-          float etf_leap = etf_steps;
-#else
-          float etf_leap = etf_steps - 1.0;
+          etf_blockStepsLeft = etf_steps;
+#ifdef ETF_BLOCK_LISTS
+          // The list holds for the samples i+1 .. i+steps (point) or the
+          // segments ending there: steps step lengths inside this block, over
+          // which the list drops at most etf_kappa.y of extinction. Charged
+          // like a leap; a list the ray cannot afford is replaced by every
+          // drawn ETF.
+          float etf_listCharge = etf_kappa.y * etf_steps * etf_segmentLength;
+          bool etf_useList = etf_skippedDepth + etf_listCharge <= ETF_SKIPPING_BUDGET;
+          etf_skippedDepth += etf_useList ? etf_listCharge : 0.0;
+          etf_blockList = etf_useList ? etf_readBlockList(etf_block) : etf_allList;
 #endif
-          etf_leap = min(etf_leap, max(floor(g_terminatePointMax - g_currentT) - 1.0, 0.0));
-          if (etf_leap >= 1.0)
-          {
-            g_dataPos += etf_leap * g_dirStep;
-            g_currentT += etf_leap;
-            etf_hasPrevious = false;
-          }
-          etf_blockStepsLeft = 0.0;
         }
         break;
       }

@@ -14,6 +14,7 @@
   etf_hasPrevious = etf_isFinite(etf_previousFeature);
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;
+  etf_skippedDepth = 0.0;
 #endif
 #ifdef ETF_BLOCK_LISTS
   // Bits 0 .. etf_count - 1: every drawn ETF.

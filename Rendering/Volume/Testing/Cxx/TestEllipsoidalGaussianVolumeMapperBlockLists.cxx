@@ -2,7 +2,7 @@
 // ETFs its block's list holds. Asserts, 8-bit read-back (a channel may differ
 // by the 1/256 skipping bound plus one rounding level: TOLERANCE below):
 // - two spheres + a narrow ETF: lists on == skipping off within TOLERANCE,
-//   and the lists really drop entries (fewer than active blocks x ETFs);
+//   and the lists really drop entries (fewer than 3 ETFs x active blocks);
 // - every block's dropped ETFs: tau_j diag g_j summed over them at every
 //   voxel feature the block's box covers (value and central-difference
 //   gradient magnitude over its padded voxel range, computed here
@@ -14,7 +14,9 @@
 //   upload and one block update; turning lists on/off rebuilds once each;
 // - the full Engine (Data/engine_ct.nhdr) with vtkGMMHistogramFilter's default
 //   suggestions and with a narrow ETF (1 histogram bin along the value axis):
-//   lists on == skipping off within TOLERANCE at 256 x 256.
+//   lists on == skipping on without lists == skipping off within TOLERANCE
+//   at 256 x 256 (leaps and lists charge one per-ray budget), and the lists
+//   drop entries (fewer than the blocks with a non-empty list x ETFs).
 #include "etfMapperTestScene.h"
 #include "etfTestUtilities.h"
 
@@ -282,10 +284,17 @@ void EngineScene(const std::string& dataDir)
       std::sqrt(squares / exact.size()), fromExact, etf_test::MaxAlpha(listed));
     ETF_CHECK(difference <= Tolerance);
     ETF_CHECK(etf_test::MaxAlpha(listed) > 0.05);
-    ETF_CHECK(mapper->GetNumberOfBlockListEntries() <
-      static_cast<vtkIdType>(active) * mapper->GetNumberOfRenderedFunctions());
-    // The dropped ETFs' bound at every voxel feature of every block.
+    // The lists drop something: fewer entries than the blocks with a
+    // non-empty list times the drawn ETFs.
     const int* counts = mapper->GetBlockCounts();
+    long long listedBlocks = 0;
+    for (int block = 0; block < counts[0] * counts[1] * counts[2]; ++block)
+    {
+      listedBlocks += (mapper->GetBlockListWord(block, 0) | mapper->GetBlockListWord(block, 1)) ? 1 : 0;
+    }
+    std::printf("Engine, %s: %lld blocks with a non-empty list\n", name, listedBlocks);
+    ETF_CHECK(mapper->GetNumberOfBlockListEntries() < listedBlocks * mapper->GetNumberOfRenderedFunctions());
+    // The dropped ETFs' bound at every voxel feature of every block.
     const double budget = vtkEllipsoidalGaussianVolumeMapper::GetSkippingOpticalDepthBound() /
       (counts[0] + counts[1] + counts[2]);
     double worst = 0.0;
@@ -305,12 +314,9 @@ void EngineScene(const std::string& dataDir)
     ETF_CHECK(droppedTotal > 0);
     ETF_CHECK(worst <= budget);
     ETF_CHECK(worst > 1e-3 * budget); // the check is not vacuous: the lists use the budget
-    if (set == suggested.Get())
-    {
-      // Every block is active with these: the image with lists is within
-      // the bound of the one without any skipping.
-      ETF_CHECK(fromExact <= Tolerance);
-    }
+    // Leaps and lists share one per-ray budget: the image with both is
+    // within the bound of the one without any skipping.
+    ETF_CHECK(fromExact <= Tolerance);
   }
   window->RemoveRenderer(renderer);
 }

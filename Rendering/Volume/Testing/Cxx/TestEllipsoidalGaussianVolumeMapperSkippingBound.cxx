@@ -1,13 +1,16 @@
 // Empty-space skipping keeps the image within its bound (1/256 of optical
-// depth per ray, so at most 1/256 per channel; the 8-bit read-back adds one
-// rounding level) on the full Engine (Data/engine_ct.nhdr) with:
+// depth per ray, so at most 1/256 per channel; read back in float, as
+// Benchmarks/BenchmarkRendering does, so no 8-bit rounding level is added)
+// on the full Engine (Data/engine_ct.nhdr) with:
 // - one narrow ETF only (the first visible default suggestion of
 //   vtkGMMHistogramFilter with a 1-bin value standard deviation, peak opacity
 //   0.95): while a leap moved the sample position by many steps at once
 //   (rounding differently from VTK's one-step additions, which llvmpipe's
 //   8-bit texel weights turn into different fetches), skipping changed this
 //   view by up to 0.141 (ANALYTIC) and 0.412 (POINT_SAMPLED);
-// - the default suggestions' visible ETFs.
+// - the default suggestions' visible ETFs, where the per-ray budget lets
+//   rays leap the air (fewer active blocks than blocks, and an image that
+//   differs, within the bound).
 // Both with ANALYTIC and POINT_SAMPLED (their leaps remove different samples).
 #include "etfMapperTestScene.h"
 #include "etfTestUtilities.h"
@@ -20,18 +23,65 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 namespace
 {
-const double Tolerance = 1.0 / 256.0 + 1.0 / 255.0 + 1e-6;
+// The bound, with room for float rounding in the shader's budget sums.
+const double Tolerance = 1.0 / 256.0 + 1e-5;
+
+// Replace the render framebuffer's RGBA8 colour attachment by an RGBA32F
+// texture (see UseFloatFramebuffer in Benchmarks/BenchmarkRendering.cxx): the
+// read-back then holds the shader's float colours.
+vtkSmartPointer<vtkTextureObject> UseFloatFramebuffer(vtkRenderWindow* renderWindow)
+{
+  renderWindow->Render(); // the window's framebuffers exist after a render
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderWindow);
+  vtkOpenGLFramebufferObject* framebuffer = window ? window->GetRenderFramebuffer() : nullptr;
+  if (!framebuffer)
+  {
+    return nullptr;
+  }
+  const int* size = renderWindow->GetSize();
+  auto color = vtkSmartPointer<vtkTextureObject>::New();
+  color->SetContext(window);
+  color->SetInternalFormat(GL_RGBA32F);
+  color->SetFormat(GL_RGBA);
+  color->SetDataType(GL_FLOAT);
+  color->Create2D(size[0], size[1], 4, VTK_FLOAT, false);
+  window->GetState()->PushFramebufferBindings();
+  framebuffer->Bind();
+  framebuffer->AddColorAttachment(0, color);
+  window->GetState()->PopFramebufferBindings();
+  return color;
+}
+
+// Whether a read-back holds values other than multiples of 1/255.
+bool HasFloatValues(const std::vector<float>& rgba)
+{
+  for (float v : rgba)
+  {
+    const float levels = 255.0f * v;
+    if (std::abs(levels - std::round(levels)) > 1e-3f)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
 {
@@ -111,6 +161,9 @@ int main(int argc, char* argv[])
   renderer->GetActiveCamera()->Azimuth(30.0);
   renderer->GetActiveCamera()->Elevation(20.0);
   renderer->ResetCameraClippingRange();
+  mapper->SetTransferFunction(narrow);
+  vtkSmartPointer<vtkTextureObject> floatColor = UseFloatFramebuffer(window);
+  ETF_CHECK(floatColor != nullptr);
   auto grab = [&]() {
     window->Render();
     vtkNew<vtkFloatArray> pixels;
@@ -139,12 +192,15 @@ int main(int argc, char* argv[])
         etf_test::MaxAlpha(exact));
       ETF_CHECK(difference <= Tolerance);
       ETF_CHECK(etf_test::MaxAlpha(exact) > 0.05); // something is drawn
-      if (set == narrow.Get())
+      ETF_CHECK(HasFloatValues(exact));             // the read-back is not 8-bit
+      ETF_CHECK(active < total); // something can be skipped
+      if (set == suggested.Get())
       {
-        ETF_CHECK(active < total); // something is skipped
+        ETF_CHECK(difference > 0.0); // and the leaps removed something (within the bound)
       }
     }
   }
   window->RemoveRenderer(renderer);
+  floatColor->ReleaseGraphicsResources(window);
   return ETF_TEST_RESULT();
 }
