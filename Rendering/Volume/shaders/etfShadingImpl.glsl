@@ -62,7 +62,12 @@
         // removed sample or segment lies inside this block (i+L+1 <= i+steps
         // in the segment modes), where the extinction is at most kappa_b:
         // the optical depth removed is at most kappa_b * removed steps *
-        // step length, the charge.
+        // step length. It lies behind what the ray has composited: removing
+        // depth d where the transmittance is T changes the pixel by at most
+        // T d (and the transmittance here is what is left of alpha in this,
+        // the skipped, ray; removals in front of a sample only raise it), so
+        // the charge is T kappa_b * length: behind an opaque surface the
+        // air costs almost nothing.
 #if ETF_MODE == 2
         float etf_leap = etf_steps;
 #else
@@ -74,7 +79,8 @@
 #else
         float etf_removed = etf_leap + 1.0;
 #endif
-        float etf_charge = etf_kappa.x * etf_removed * etf_segmentLength;
+        float etf_transmittance = 1.0 - g_fragColor.a;
+        float etf_charge = etf_transmittance * etf_kappa.x * etf_removed * etf_segmentLength;
         if (etf_leap >= 1.0 && etf_skippedDepth + etf_charge <= ETF_SKIPPING_BUDGET)
         {
           etf_skippedDepth += etf_charge;
@@ -92,7 +98,9 @@
           // which the list drops at most etf_kappa.y of extinction. Charged
           // like a leap; a list the ray cannot afford is replaced by every
           // drawn ETF.
-          float etf_listCharge = etf_kappa.y * etf_steps * etf_segmentLength;
+          // (The transmittance at the block entry is at least the one at
+          // each of those samples.)
+          float etf_listCharge = etf_transmittance * etf_kappa.y * etf_steps * etf_segmentLength;
           bool etf_useList = etf_skippedDepth + etf_listCharge <= ETF_SKIPPING_BUDGET;
           etf_skippedDepth += etf_useList ? etf_listCharge : 0.0;
           etf_blockList = etf_useList ? etf_readBlockList(etf_block) : etf_allList;
