@@ -83,7 +83,7 @@ public:
   {
     return this->Lists[2 * static_cast<std::size_t>(block) + word];
   }
-  /** Entries dropped from the lists of active blocks (an active block's dropped ETFs). */
+  /** Entries dropped from the non-empty lists (an empty list drops every ETF and is not counted). */
   vtkIdType GetNumberOfDroppedListEntries() const { return this->DroppedListEntries; }
   /** Entries kept in all lists (the ETF evaluations per sample, summed over blocks). */
   vtkIdType GetNumberOfListEntries() const { return this->ListEntries; }

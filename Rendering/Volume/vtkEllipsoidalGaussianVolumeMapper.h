@@ -218,8 +218,8 @@ public:
   virtual void BlockFunctionListsOff() { this->SetBlockFunctionLists(false); }
   /**
    * Entries in all blocks' lists at the last block update (ETF evaluations
-   * per sample summed over the blocks; the active blocks times the drawn ETFs
-   * without lists).
+   * per sample summed over the blocks; the blocks with a non-empty list
+   * times the drawn ETFs without lists).
    */
   vtkIdType GetNumberOfBlockListEntries();
   /** Word w (0 or 1) of the ETF mask of a block at the last block update (bit j: rendered ETF 32 w + j). */
