@@ -1,5 +1,6 @@
 #include "GaussianMixture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -105,6 +106,73 @@ int GaussianMixture::FreeParameterCount() const
   }
   // The unlocked weights share a fixed total, so one of them is determined.
   return unlocked * perComponent + (unlocked - 1);
+}
+
+std::vector<double> VoxelFractions(const GaussianMixture& mixture, const WeightedSamples& samples)
+{
+  const std::size_t k = mixture.Size();
+  const int d = mixture.GetDimension();
+  std::vector<double> owned(k, 0.0);
+  const double total = samples.TotalWeight();
+  if (k == 0 || !(total > 0.0) || samples.Dimension != d)
+  {
+    return owned;
+  }
+  // log w_j - log det(cov_j) / 2 and the whitening L_j^-1 (cov_j = L_j L_j^T)
+  // of each component, once: the constant -d log(2 pi) / 2 is the same for
+  // all and left out.
+  const double minusInf = -std::numeric_limits<double>::infinity();
+  std::vector<double> offsets(k, minusInf);
+  std::vector<Eigen::MatrixXd> whitening(k);
+  for (std::size_t j = 0; j < k; ++j)
+  {
+    const GaussianComponent& c = mixture[j];
+    if (c.Mean.size() != d || c.Covariance.rows() != d || c.Covariance.cols() != d)
+    {
+      continue;
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(c.Covariance);
+    if (llt.info() != Eigen::Success)
+    {
+      continue;
+    }
+    const Eigen::MatrixXd factor = llt.matrixL();
+    whitening[j] = factor.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));
+    const double halfLogDet = factor.diagonal().array().log().sum();
+    const double offset = std::log(std::max(c.Weight, 1e-300)) - halfLogDet;
+    offsets[j] = std::isnan(offset) ? minusInf : offset;
+  }
+  Eigen::VectorXd dx(d), z(d); // preallocated: no allocation per sample
+  for (std::size_t i = 0; i < samples.Size(); ++i)
+  {
+    const double* x = samples.Point(i);
+    std::size_t best = 0;
+    double bestLog = minusInf;
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      if (offsets[j] == minusInf)
+      {
+        continue;
+      }
+      for (int a = 0; a < d; ++a)
+      {
+        dx[a] = x[a] - mixture[j].Mean[a];
+      }
+      z.noalias() = whitening[j] * dx;
+      const double l = offsets[j] - 0.5 * z.squaredNorm();
+      if (l > bestLog)
+      {
+        bestLog = l;
+        best = j;
+      }
+    }
+    owned[best] += samples.Weights[i];
+  }
+  for (double& f : owned)
+  {
+    f /= total;
+  }
+  return owned;
 }
 
 } // namespace etf

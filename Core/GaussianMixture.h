@@ -67,6 +67,15 @@ private:
   std::vector<GaussianComponent> Components;
 };
 
+/// Per component j, the fraction of the samples' total weight held by the
+/// samples where w_j N(x; mean_j, cov_j) is the largest over all components
+/// (ties: the lowest j; a component with a singular covariance owns nothing
+/// unless every one is singular). With histogram bin centres weighted by
+/// their voxel counts: the fraction of the voxels each component "owns".
+/// All zeros for an empty mixture or a zero total weight. One LLT per
+/// component, then O(samples x components).
+std::vector<double> VoxelFractions(const GaussianMixture& mixture, const WeightedSamples& samples);
+
 } // namespace etf
 
 #endif

@@ -9,63 +9,64 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace etf_editor
 {
-std::vector<double> VoxelFractions(vtkEllipsoidalGaussianTransferFunction* set, vtkImageData* histogram)
+vtkMTimeType VoxelFractionCache::TimeOf(
+  vtkEllipsoidalGaussianTransferFunction* set, vtkImageData* histogram)
+{
+  return std::max(set ? set->GetMTime() : 0, histogram ? histogram->GetMTime() : 0);
+}
+
+bool VoxelFractionCache::IsCurrent(
+  vtkEllipsoidalGaussianTransferFunction* set, vtkImageData* histogram) const
+{
+  return this->FractionsTime != 0 && TimeOf(set, histogram) <= this->FractionsTime &&
+    (!set || this->Fractions.size() == static_cast<std::size_t>(set->GetNumberOfFunctions()));
+}
+
+void VoxelFractionCache::Invalidate()
+{
+  this->Samples = etf::WeightedSamples();
+  this->SamplesTime = 0;
+  this->Fractions.clear();
+  this->FractionsTime = 0;
+}
+
+const std::vector<double>& VoxelFractionCache::Get(
+  vtkEllipsoidalGaussianTransferFunction* set, vtkImageData* histogram)
 {
   vtkDataArray* counts = histogram ? histogram->GetPointData()->GetScalars() : nullptr;
   if (!set || !counts)
   {
-    return {};
+    this->Fractions.clear();
+    this->FractionsTime = 0;
+    return this->Fractions;
   }
-  const int k = set->GetNumberOfFunctions();
-  std::vector<double> fractions(k, 0.0);
-  // log(w_j) - log det(Sigma_j) / 2, the whitening and the centre of each ETF.
-  std::vector<double> offsets(k), whitening(4 * k), centers(2 * k);
-  for (int j = 0; j < k; ++j)
+  if (this->IsCurrent(set, histogram))
   {
-    double cov[3];
-    set->GetCovariance(j, cov);
-    set->GetWhitening(j, &whitening[4 * j]);
-    set->GetCenter(j, &centers[2 * j]);
-    offsets[j] = std::log(std::max(set->GetWeight(j), 1e-300)) -
-      0.5 * std::log(cov[0] * cov[2] - cov[1] * cov[1]);
+    return this->Fractions;
   }
-  double total = 0.0;
-  for (vtkIdType b = 0; b < counts->GetNumberOfTuples() && k > 0; ++b)
+  if (histogram->GetMTime() > this->SamplesTime)
   {
-    const double c = counts->GetComponent(b, 0);
-    if (!(c > 0.0))
+    this->Samples = etf::WeightedSamples();
+    this->Samples.Dimension = 2;
+    for (vtkIdType b = 0; b < counts->GetNumberOfTuples(); ++b)
     {
-      continue;
-    }
-    double x[3];
-    histogram->GetPoint(b, x);
-    int best = 0;
-    double bestLog = -std::numeric_limits<double>::infinity();
-    for (int j = 0; j < k; ++j)
-    {
-      const double* w = &whitening[4 * j];
-      const double dx = x[0] - centers[2 * j], dy = x[1] - centers[2 * j + 1];
-      const double u = w[0] * dx + w[1] * dy, v = w[2] * dx + w[3] * dy;
-      const double l = offsets[j] - 0.5 * (u * u + v * v);
-      if (l > bestLog)
+      const double c = counts->GetComponent(b, 0);
+      if (c > 0.0)
       {
-        bestLog = l;
-        best = j;
+        double x[3];
+        histogram->GetPoint(b, x);
+        this->Samples.Add(x, c);
       }
     }
-    fractions[best] += c;
-    total += c;
+    this->SamplesTime = histogram->GetMTime();
   }
-  for (double& f : fractions)
-  {
-    f = total > 0.0 ? f / total : 0.0;
-  }
-  return fractions;
+  this->Fractions = etf::VoxelFractions(set->ToMixture(), this->Samples);
+  this->FractionsTime = TimeOf(set, histogram);
+  ++this->Computations;
+  return this->Fractions;
 }
 
 bool FitWithFilter(vtkGMMHistogramFilter* filter, vtkEllipsoidalGaussianTransferFunction* set,

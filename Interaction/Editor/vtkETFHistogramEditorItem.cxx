@@ -64,9 +64,9 @@ struct vtkETFHistogramEditorItem::Internals
   double LastScene[2] = { 0.0, 0.0 };
   double MouseScene[2] = { -1.0, -1.0 }; // last mouse position (for "a")
 
-  // Voxel fractions, recomputed when the set or the histogram changes.
-  std::vector<double> Fractions;
-  vtkMTimeType FractionsTime = 0;
+  // Voxel fractions, computed when asked for after the set or the histogram
+  // changed (not on every move of a drag: see GetReadoutText).
+  etf_editor::VoxelFractionCache Fractions;
 };
 
 vtkStandardNewMacro(vtkETFHistogramEditorItem);
@@ -141,7 +141,7 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     d.ViewInitialized = false;
   }
-  d.FractionsTime = 0;
+  d.Fractions.Invalidate();
   this->Modified();
   this->RequestRender();
 }
@@ -177,7 +177,7 @@ void vtkETFHistogramEditorItem::SetHistogram(vtkImageData* histogram)
   }
   this->Impl->Image->SetHistogram(histogram);
   this->Impl->ViewInitialized = false;
-  this->Impl->FractionsTime = 0;
+  this->Impl->Fractions.Invalidate();
   this->Modified();
   this->RequestRender();
 }
@@ -537,19 +537,17 @@ bool vtkETFHistogramEditorItem::FitWithFilter(int insert, const char* label)
 double vtkETFHistogramEditorItem::GetVoxelFraction(int index)
 {
   Internals& d = *this->Impl;
-  vtkImageData* histogram = d.Image->GetHistogram();
-  if (!d.Set || !histogram || index < 0 || index >= d.Set->GetNumberOfFunctions())
+  if (!d.Set || index < 0 || index >= d.Set->GetNumberOfFunctions())
   {
     return 0.0;
   }
-  const vtkMTimeType time = std::max(d.Set->GetMTime(), histogram->GetMTime());
-  if (time > d.FractionsTime ||
-    d.Fractions.size() != static_cast<std::size_t>(d.Set->GetNumberOfFunctions()))
-  {
-    d.FractionsTime = time;
-    d.Fractions = etf_editor::VoxelFractions(d.Set, histogram);
-  }
-  return index < static_cast<int>(d.Fractions.size()) ? d.Fractions[index] : 0.0;
+  const std::vector<double>& fractions = d.Fractions.Get(d.Set, d.Image->GetHistogram());
+  return index < static_cast<int>(fractions.size()) ? fractions[index] : 0.0;
+}
+
+int vtkETFHistogramEditorItem::GetNumberOfVoxelFractionComputations()
+{
+  return this->Impl->Fractions.GetNumberOfComputations();
 }
 
 std::string vtkETFHistogramEditorItem::GetReadoutText()
@@ -563,13 +561,22 @@ std::string vtkETFHistogramEditorItem::GetReadoutText()
   double center[2], radii[2];
   set->GetCenter(i, center);
   set->GetRadii(i, radii);
+  // The fractions cost a pass over the histogram: a drag that changes the
+  // set says "on release" instead of computing them on every move.
+  Internals& d = *this->Impl;
+  char voxels[32] = "(on release)";
+  const DragMode mode = d.Drag.GetMode();
+  if (mode == DragMode::None || mode == DragMode::Pan || d.Fractions.IsCurrent(set, d.Image->GetHistogram()))
+  {
+    std::snprintf(voxels, sizeof voxels, "%.2f %%", 100.0 * this->GetVoxelFraction(i));
+  }
   char text[512];
   std::snprintf(text, sizeof text,
     "ETF %d%s%s\ncentre   (%.4g, %.4g)\nradii    (%.4g, %.4g)\nangle    %.1f deg\n"
-    "opacity  %.3f\nweight   %.4f\nvoxels   %.2f %%",
+    "opacity  %.3f\nweight   %.4f\nvoxels   %s",
     i, set->GetVisibility(i) ? "" : "  hidden", set->GetLocked(i) ? "  locked" : "", center[0],
     center[1], radii[0], radii[1], set->GetAngle(i), set->GetPeakOpacity(i), set->GetWeight(i),
-    100.0 * this->GetVoxelFraction(i));
+    voxels);
   return text;
 }
 

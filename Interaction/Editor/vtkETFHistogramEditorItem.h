@@ -56,7 +56,9 @@
  * weight and the fraction of the histogram's voxels it owns: the voxels of
  * the bins where weight_j N(bin centre; mu_j, Sigma_j) is largest over all
  * ETFs (what vtkGMMHistogramFilter's VoxelFraction column says right after a
- * fit, but kept up to date with the edits; evaluated at bin centres).
+ * fit, but kept up to date with the edits; evaluated at bin centres). While
+ * a drag edits the set it shows "on release": the fractions are a pass over
+ * the whole histogram, computed once the drag ends rather than per move.
  *
  * Each operation is also a public method, for Python / Qt callers.
  */
@@ -202,8 +204,15 @@ public:
   static void GetPaletteColor(int index, double rgb[3]) VTK_SIZEHINT(rgb, 3);
   static int GetNumberOfPaletteColors() { return 8; }
 
-  /** The fraction of the histogram's voxels ETF index owns (0 without a histogram). */
+  /**
+   * The fraction of the histogram's voxels ETF index owns (0 without a
+   * histogram). Computed (for every ETF at once) when asked for after the set
+   * or the histogram changed; during a drag that edits the set the readout
+   * shows "on release" instead of asking on every move.
+   */
   double GetVoxelFraction(int index);
+  /** How many times the voxel fractions were computed (tests, benchmarks). */
+  int GetNumberOfVoxelFractionComputations();
 
   ///@{
   /** Context2D item interface. */

@@ -330,5 +330,49 @@ int main(int argc, char* argv[])
     ETF_CHECK(item->GetSelectedFunction() == -1 && events->Selections == 1 && events->LastSelection == -1);
     item->SetTransferFunction(set);
   }
+
+  // --- The readout's voxel fractions are computed once per drag, not per
+  // move: a 30-move translation rendered after every move (as a linked view
+  // would) computes them once, after the release; meanwhile the readout says
+  // "on release". A pan never recomputes them (the set does not change).
+  {
+    item->SetSelectedFunction(h);
+    item->SetReadoutVisible(true);
+    scene.View->Render();
+    const int before = item->GetNumberOfVoxelFractionComputations();
+    const double fractionBefore = item->GetVoxelFraction(h);
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before); // the render computed them
+    ETF_CHECK(item->GetReadoutText().find("on release") == std::string::npos);
+    double c[2];
+    set->GetCenter(h, c);
+    int from[2];
+    scene.ToPixel(c, from);
+    scene.Mouse(vtkCommand::LeftButtonPressEvent, from[0], from[1]);
+    for (int i = 1; i <= 30; ++i)
+    {
+      scene.Mouse(vtkCommand::MouseMoveEvent, from[0] + 2 * i, from[1]);
+      scene.View->Render();
+    }
+    ETF_CHECK(item->GetReadoutText().find("voxels   (on release)") != std::string::npos);
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before);
+    scene.Mouse(vtkCommand::LeftButtonReleaseEvent, from[0] + 60, from[1]);
+    scene.View->Render();
+    std::printf("voxel fractions computed %d time(s) for a 30-move drag; ETF %d owns %.4f -> %.4f\n",
+      item->GetNumberOfVoxelFractionComputations() - before, h, fractionBefore, item->GetVoxelFraction(h));
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before + 1);
+    ETF_CHECK(item->GetReadoutText().find("%") != std::string::npos);
+    // Asking again without a change computes nothing; an edit by a program
+    // (no drag) is computed when next asked for.
+    item->GetVoxelFraction(h);
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before + 1);
+    set->Translate(h, -60.0 * unitsPerPixel[0], 0.0);
+    ETF_CHECK(std::fabs(item->GetVoxelFraction(h) - fractionBefore) < 1e-3); // back where it was
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before + 2);
+    const int panFrom[2] = { 400, 300 }, panTo[2] = { 440, 320 };
+    scene.Drag(panFrom, panTo, 10, false, vtkCommand::MiddleButtonPressEvent,
+      vtkCommand::MiddleButtonReleaseEvent);
+    scene.View->Render();
+    ETF_CHECK(item->GetNumberOfVoxelFractionComputations() == before + 2);
+  }
   return ETF_TEST_RESULT();
 }
