@@ -4,6 +4,8 @@
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
+#include "EllipseAlgebra.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -69,8 +71,10 @@ void DragEdit::Move(vtkEllipsoidalGaussianTransferFunction* set, int index, cons
       const double factor = std::max(along / radius, SmallestScale);
       const double r0 = (this->ScaleBoth || major) ? s.Radii[0] * factor : s.Radii[0];
       const double r1 = (this->ScaleBoth || !major) ? s.Radii[1] * factor : s.Radii[1];
-      double covariance[3];
-      CovarianceFromAxes(s.Major, r0, r1, covariance);
+      // The set's own radii -> covariance (Core), about the axis at the press.
+      const Eigen::Matrix2d sigma = etf::CovarianceFromRadii(
+        Eigen::Vector2d(r0, r1), vtkMath::RadiansFromDegrees(s.AngleDegrees));
+      const double covariance[3] = { sigma(0, 0), sigma(0, 1), sigma(1, 1) };
       set->SetCovariance(index, covariance);
       break;
     }

@@ -10,10 +10,6 @@
 
 namespace etf_editor
 {
-namespace
-{
-}
-
 double ViewMapping::UnitsPerPixel(int axis) const
 {
   return (this->Range[2 * axis + 1] - this->Range[2 * axis]) / this->Plot[2 + axis];
@@ -155,14 +151,6 @@ Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const doub
     }
   }
   return best;
-}
-
-void CovarianceFromAxes(const double u[2], double r0, double r1, double covariance[3])
-{
-  const double a = r0 * r0, b = r1 * r1;
-  covariance[0] = a * u[0] * u[0] + b * u[1] * u[1];
-  covariance[1] = (a - b) * u[0] * u[1];
-  covariance[2] = a * u[1] * u[1] + b * u[0] * u[0];
 }
 
 bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4])

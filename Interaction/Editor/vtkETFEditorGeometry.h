@@ -19,6 +19,17 @@ namespace etf_editor
 {
 /// Axis-aligned map from a feature-space window [x0, x1] x [y0, y1] onto a
 /// plot rectangle (x, y, width, height) in scene pixels, y up.
+///
+/// Zoom and pan live here rather than in a vtkContextTransform (VTK 9.1):
+/// that item keeps a pixel-space vtkTransform2D for its children, whereas the
+/// editor's state is the feature window itself (SetViewRange / GetViewRange,
+/// the axis ticks, every edit in feature units) inside a fixed plot rectangle
+/// with axes and margins drawn outside it; its wheel zoom is a fixed
+/// 2^(delta/10) that ignores modifiers (Ctrl / Shift + wheel is the editor's
+/// opacity), its pans fire InteractionEvent but no Start/EndInteractionEvent
+/// (the linked 3D view renders coarsely between those), and in 9.1 a
+/// non-interactive one forwards move and wheel events to its children as
+/// button presses. ZoomAbout and PanByPixels are the only zoom/pan code.
 struct ViewMapping
 {
   double Plot[4] = { 0.0, 0.0, 1.0, 1.0 };
@@ -76,15 +87,16 @@ struct EllipseFrame
 Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const double scene[2],
   double tolerancePixels);
 
-/// The covariance (S00, S01, S11) with radii r0 along the unit axis u and r1
-/// along its perpendicular.
-void CovarianceFromAxes(const double u[2], double r0, double r1, double covariance[3]);
-
 /// The box of every ETF's 2-sigma axis-aligned extent (x0, x1, y0, y1);
 /// false (bounds untouched) for an empty set.
 bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4]);
 
-/// "Nice" tick spacing for a range shown on about n ticks (1, 2 or 5 x 10^k).
+/// "Nice" tick spacing for a range shown on about n ticks (1, 2 or 5 x 10^k:
+/// range / n rounded to the nearest of them, 1.5, 3.5 and 7.5 the cuts).
+/// Not vtkAxis::NiceNumber (VTK 9.1, Charts/Core): its cuts are 1.5, 3 and
+/// 7, so the Engine's 0..255 on 8 ticks (31.9 per tick) would get 50 instead
+/// of 20 (6 labels instead of 13) and every editor baseline would change; it
+/// would also make VTK::ChartsCore a dependency for these few lines.
 double NiceTickStep(double range, int n);
 } // namespace etf_editor
 

@@ -2,7 +2,8 @@
 // against closed forms in double: the feature <-> scene map and its inverse,
 // zoom about a fixed point, pan, contour points at Mahalanobis distance
 // sigma, handles at the axis ends, handle picking within the tolerance only,
-// the covariance from axes against R diag(r^2) R^T, and tick steps.
+// the 2-sigma box of a set, and tick steps. (The covariance from radii is
+// Core's etf::CovarianceFromRadii, tested in Core/Testing/TestEllipseAlgebra.)
 #include "vtkETFEditorGeometry.h"
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
@@ -115,16 +116,6 @@ int main(int, char*[])
   double centerScene[2];
   view.ToScene(center, centerScene);
   ETF_CHECK(PickHandle(frame, view, centerScene, 6.0).Kind == HandleKind::None);
-
-  // Covariance from axes = R diag(r0^2, r1^2) R^T.
-  const double a = 0.3;
-  const double u[2] = { std::cos(a), std::sin(a) };
-  double cov[3];
-  CovarianceFromAxes(u, 5.0, 2.0, cov);
-  const double c = std::cos(a), s = std::sin(a);
-  ETF_CHECK_NEAR(cov[0], 25.0 * c * c + 4.0 * s * s, 1e-12);
-  ETF_CHECK_NEAR(cov[1], (25.0 - 4.0) * c * s, 1e-12);
-  ETF_CHECK_NEAR(cov[2], 25.0 * s * s + 4.0 * c * c, 1e-12);
 
   // The 2-sigma box of a set (the view without a histogram).
   double box[4] = { 0.0, 0.0, 0.0, 0.0 };
