@@ -85,7 +85,8 @@ void PrintUsage()
                "                   [--state SET.json] [--feature ARRAY[:C0:C1]]\n"
                "                   [--replay EVENTS.log] [--record EVENTS.log]\n"
                "                   [--explorer-size W H] [--no-render] [--no-window]\n"
-               "VOLUME: .nrrd .nhdr .vti .mha .mhd .nii .nii.gz .dcm .vtk or a DICOM folder\n";
+               "VOLUME: "
+            << vtkETFVolumeReader::GetSupportedExtensions() << "\n";
 }
 
 bool ParseOptions(int argc, char* argv[], Options& options)

@@ -2,8 +2,8 @@
 
     python3 Examples/Python/explorer.py [VOLUME] [--offscreen]
 
-VOLUME is anything vtkETFVolumeReader opens (.nrrd .nhdr .vti .mha .mhd .nii
-.nii.gz .dcm .vtk, a DICOM folder); the Engine CT by default. --offscreen
+VOLUME is anything vtkETFVolumeReader opens (its list:
+vtkETFVolumeReader.GetSupportedExtensions()); the Engine CT by default. --offscreen
 renders without showing a window (what Testing/Python/TestExplorerExample.py
 runs): one frame, one edit, one more frame.
 """

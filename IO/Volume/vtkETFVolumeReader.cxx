@@ -20,25 +20,22 @@
 #include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <algorithm>
 #include <cctype>
 
 vtkStandardNewMacro(vtkETFVolumeReader);
 
 namespace
 {
-std::string Lower(std::string text)
+// The one list of the extensions this reader knows (lower case) and the
+// format each selects; the usage texts and error messages are made from it.
+struct Extension
 {
-  std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-bool EndsWith(const std::string& text, const char* suffix)
-{
-  const std::string s(suffix);
-  return text.size() >= s.size() && text.compare(text.size() - s.size(), s.size(), s) == 0;
-}
+  const char* Suffix;
+  const char* Format;
+};
+constexpr Extension Extensions[] = { { ".nrrd", "NRRD" }, { ".nhdr", "NRRD" }, { ".vti", "VTI" },
+  { ".mha", "MetaImage" }, { ".mhd", "MetaImage" }, { ".nii", "NIfTI" }, { ".nii.gz", "NIfTI" },
+  { ".hdr", "NIfTI" }, { ".img", "NIfTI" }, { ".dcm", "DICOM" }, { ".vtk", "legacy VTK" } };
 
 // Collects the first error (and counts all) of the inner reader and of its
 // executive, so that the user sees one message from this reader instead.
@@ -84,21 +81,28 @@ const char* vtkETFVolumeReader::FormatForFileName(const char* fileName)
   {
     return "DICOM";
   }
-  const std::string name = Lower(fileName);
-  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
-    return "NRRD";
-  if (EndsWith(name, ".vti"))
-    return "VTI";
-  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
-    return "MetaImage";
-  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") || EndsWith(name, ".hdr") ||
-    EndsWith(name, ".img"))
-    return "NIfTI";
-  if (EndsWith(name, ".dcm"))
-    return "DICOM";
-  if (EndsWith(name, ".vtk"))
-    return "legacy VTK";
+  const std::string name = vtksys::SystemTools::LowerCase(fileName);
+  for (const Extension& extension : Extensions)
+  {
+    if (vtksys::SystemTools::StringEndsWith(name, extension.Suffix))
+    {
+      return extension.Format;
+    }
+  }
   return nullptr;
+}
+
+const char* vtkETFVolumeReader::GetSupportedExtensions()
+{
+  static const std::string list = [] {
+    std::string text;
+    for (const Extension& extension : Extensions)
+    {
+      text += (text.empty() ? "" : " ") + std::string(extension.Suffix);
+    }
+    return text + " or a DICOM folder";
+  }();
+  return list.c_str();
 }
 
 bool vtkETFVolumeReader::ReadVolume()
@@ -119,8 +123,7 @@ bool vtkETFVolumeReader::ReadVolume()
   if (!format)
   {
     vtkErrorMacro(<< "cannot read '" << this->FileName
-                  << "': unknown volume format (known: .nrrd .nhdr .vti .mha .mhd .nii .nii.gz "
-                     ".hdr .dcm .vtk or a DICOM folder)");
+                  << "': unknown volume format (known: " << GetSupportedExtensions() << ")");
     return false;
   }
   const bool folder = vtksys::SystemTools::FileIsDirectory(this->FileName);

@@ -7,9 +7,10 @@
  *   .nrrd .nhdr            vtkNrrdReader
  *   .vti                   vtkXMLImageDataReader
  *   .mha .mhd              vtkMetaImageReader
- *   .nii .nii.gz .hdr      vtkNIFTIImageReader
+ *   .nii .nii.gz .hdr .img vtkNIFTIImageReader
  *   a folder, .dcm         vtkDICOMImageReader (a folder of slices, or one file)
  *   .vtk                   vtkStructuredPointsReader (legacy STRUCTURED_POINTS)
+ * (GetSupportedExtensions gives this list for usage texts and messages.)
  * Extensions are matched without regard to case. An unknown extension, a file
  * that does not exist, a file the chosen reader fails on, or an image without
  * point scalars or with fewer than one voxel gives one vtkErrorMacro naming
@@ -46,6 +47,11 @@ public:
    * "DICOM", "legacy VTK"), or nullptr when no known format matches.
    */
   static const char* FormatForFileName(const char* fileName);
+  /**
+   * The extensions FormatForFileName knows, for usage texts: ".nrrd .nhdr
+   * ... .vtk or a DICOM folder" (the one list; static storage).
+   */
+  static const char* GetSupportedExtensions();
   /** The format of the last successful read ("" before one). */
   const char* GetFormatName() { return this->FormatName.c_str(); }
 

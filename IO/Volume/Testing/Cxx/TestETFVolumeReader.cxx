@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -298,6 +299,34 @@ int main(int argc, char* argv[])
   // Failures: each one error from the reader, naming the reason.
   WriteBytes(dir + "/unknown.xyz", "not a volume");
   CheckFails(dir + "/unknown.xyz", "unknown volume format");
+  CheckFails(dir + "/unknown.xyz",
+    (std::string("(known: ") + vtkETFVolumeReader::GetSupportedExtensions() + ")").c_str());
+
+  // The one list of extensions: each selects a format, in any case; every
+  // format read above is on it, and nothing else is.
+  {
+    std::istringstream words(vtkETFVolumeReader::GetSupportedExtensions());
+    std::string word;
+    std::vector<std::string> listed;
+    while (words >> word && word[0] == '.')
+    {
+      listed.push_back(word);
+      etf_test::Check(vtkETFVolumeReader::FormatForFileName(("v" + word).c_str()) != nullptr,
+        "a format for the listed " + word);
+      const std::string upper = vtksys::SystemTools::UpperCase("v" + word);
+      etf_test::Check(vtkETFVolumeReader::FormatForFileName(upper.c_str()) != nullptr &&
+          std::string(vtkETFVolumeReader::FormatForFileName(upper.c_str())) ==
+            vtkETFVolumeReader::FormatForFileName(("v" + word).c_str()),
+        "the same format for " + upper);
+    }
+    etf_test::Check(word == "or", "the list ends in 'or a DICOM folder'");
+    const std::vector<std::string> expected = { ".nrrd", ".nhdr", ".vti", ".mha", ".mhd", ".nii",
+      ".nii.gz", ".hdr", ".img", ".dcm", ".vtk" };
+    etf_test::Check(listed == expected, "the listed extensions", double(listed.size()),
+      double(expected.size()));
+    etf_test::Check(vtkETFVolumeReader::FormatForFileName("v.nii.gzip") == nullptr,
+      "an extension not listed selects no format");
+  }
   CheckFails(dir + "/missing.nhdr", "no such file");
   // (A header with an unknown type gets a vtkGenericWarningMacro from inside
   // vtkNrrdReader, which no observer can catch: not tested here.)
