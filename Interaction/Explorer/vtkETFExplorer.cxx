@@ -20,6 +20,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkETFExplorer);
 
 struct vtkETFExplorer::Internals
@@ -46,7 +48,9 @@ struct vtkETFExplorer::Internals
 
   vtkNew<vtkETFInteractiveSampling> Sampling;
   vtkNew<vtkETFExplorerInteractorStyle> Style;
-  bool SyncingSelection = false;
+
+  // What the viewports were laid out for: window width, height, StripHeight.
+  int LaidOut[3] = { -1, -1, -1 };
 };
 
 vtkETFExplorer::vtkETFExplorer()
@@ -141,6 +145,8 @@ void vtkETFExplorer::SetRenderWindow(vtkRenderWindow* window)
   impl.Window = window;
   this->NumberOfFrames = 0;
   this->NumberOfInteractiveFrames = 0;
+  this->NumberOfLayouts = 0;
+  std::fill(impl.LaidOut, impl.LaidOut + 3, -1);
   if (window)
   {
     window->AddRenderer(impl.VolumeRenderer);
@@ -154,7 +160,7 @@ void vtkETFExplorer::SetRenderWindow(vtkRenderWindow* window)
     impl.PreviewWindow->SetOffScreenRendering(1);
     impl.PreviewWindow->SetMultiSamples(0);
     impl.Strip->SetPreviewWindow(impl.PreviewWindow);
-    this->Layout();
+    this->UpdateLayout();
   }
   this->Modified();
 }
@@ -191,14 +197,32 @@ double vtkETFExplorer::GetSampleDistance()
   return this->Impl->Sampling->GetStillSampleDistance();
 }
 
-void vtkETFExplorer::Layout()
+void vtkETFExplorer::UpdateLayout()
 {
+  // The viewports depend on the window's size and StripHeight only: lay them
+  // out again when one of those changed (a resize, SetStripHeight), not on
+  // every frame. The size is read here, at the frame's start, rather than
+  // from WindowResizeEvent alone: an X window's GetSize can take a size the
+  // window manager gave without that event reaching the window.
   Internals& impl = *this->Impl;
   if (!impl.Window)
   {
     return;
   }
   const int* size = impl.Window->GetSize();
+  if (size[0] != impl.LaidOut[0] || size[1] != impl.LaidOut[1] || this->StripHeight != impl.LaidOut[2])
+  {
+    impl.LaidOut[0] = size[0];
+    impl.LaidOut[1] = size[1];
+    impl.LaidOut[2] = this->StripHeight;
+    this->Layout(size);
+  }
+}
+
+void vtkETFExplorer::Layout(const int size[2])
+{
+  Internals& impl = *this->Impl;
+  ++this->NumberOfLayouts;
   const double height = size[1] > 0 ? size[1] : 1;
   const double strip = std::min(0.5, this->StripHeight / height);
   impl.VolumeRenderer->SetViewport(0.0, strip, 0.5, 1.0);
@@ -211,7 +235,7 @@ void vtkETFExplorer::Layout()
 void vtkETFExplorer::WindowStarted()
 {
   Internals& impl = *this->Impl;
-  this->Layout();
+  this->UpdateLayout();
   ++this->NumberOfFrames;
   if (impl.Sampling->GetInteracting())
   {
@@ -247,29 +271,22 @@ void vtkETFExplorer::ResetCamera()
   camera->Zoom(1.3);
 }
 
+// The two selections follow each other. No re-entrancy guard is needed: the
+// editor's and the strip's SetSelectedFunction fire SelectionChangedEvent
+// only when the index changes (both map an index out of range to -1), so the
+// echo of a change finds the other side already equal and stops there.
 void vtkETFExplorer::EditorSelectionChanged(vtkObject*, unsigned long, void*)
 {
-  Internals& impl = *this->Impl;
-  if (!impl.SyncingSelection)
-  {
-    impl.SyncingSelection = true;
-    impl.Strip->SetSelectedFunction(impl.Editor->GetSelectedFunction());
-    impl.SyncingSelection = false;
-  }
+  this->Impl->Strip->SetSelectedFunction(this->Impl->Editor->GetSelectedFunction());
 }
 
 void vtkETFExplorer::StripSelectionChanged(vtkObject*, unsigned long, void*)
 {
   Internals& impl = *this->Impl;
-  if (!impl.SyncingSelection)
+  impl.Editor->SetSelectedFunction(impl.Strip->GetSelectedFunction());
+  if (impl.Window)
   {
-    impl.SyncingSelection = true;
-    impl.Editor->SetSelectedFunction(impl.Strip->GetSelectedFunction());
-    impl.SyncingSelection = false;
-    if (impl.Window)
-    {
-      impl.EditorActor->GetScene()->SetDirty(true);
-    }
+    impl.EditorActor->GetScene()->SetDirty(true);
   }
 }
 
@@ -320,5 +337,6 @@ void vtkETFExplorer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StripHeight: " << this->StripHeight << "\n";
   os << indent << "NumberOfFrames: " << this->NumberOfFrames << "\n";
   os << indent << "NumberOfInteractiveFrames: " << this->NumberOfInteractiveFrames << "\n";
+  os << indent << "NumberOfLayouts: " << this->NumberOfLayouts << "\n";
   os << indent << "RenderWindow: " << this->Impl->Window.Get() << "\n";
 }

@@ -65,7 +65,11 @@ public:
   /** Give interactor the explorer's interactor style (and the window). */
   void SetupInteractor(vtkRenderWindowInteractor* interactor);
 
-  /** Height of the preview strip in pixels. Initial value 150. */
+  /**
+   * Height of the preview strip in pixels (at most half the window). Initial
+   * value 150. The viewports follow it, and the window's size, at the next
+   * frame.
+   */
   vtkSetMacro(StripHeight, int);
   vtkGetMacro(StripHeight, int);
   /** Ray sample distance of the still frames, world units. Initial value 0.5. */
@@ -93,6 +97,11 @@ public:
   vtkGetMacro(NumberOfFrames, int);
   /** Frames rendered while an interaction (drag) was under way. */
   vtkGetMacro(NumberOfInteractiveFrames, int);
+  /**
+   * How many times the viewports were laid out: once per SetRenderWindow and
+   * per change of the window's size or StripHeight, not once per frame.
+   */
+  vtkGetMacro(NumberOfLayouts, int);
 
 protected:
   vtkETFExplorer();
@@ -101,12 +110,14 @@ protected:
   int StripHeight = 150;
   int NumberOfFrames = 0;
   int NumberOfInteractiveFrames = 0;
+  int NumberOfLayouts = 0;
 
 private:
   vtkETFExplorer(const vtkETFExplorer&) = delete;
   void operator=(const vtkETFExplorer&) = delete;
 
-  void Layout();
+  void UpdateLayout();
+  void Layout(const int size[2]);
   void WindowStarted();
   void EditorSelectionChanged(vtkObject*, unsigned long, void* callData);
   void StripSelectionChanged(vtkObject*, unsigned long, void* callData);

@@ -15,7 +15,10 @@
 // - a click on thumbnail k selects ETF k in the editor too; "v" over the
 //   histogram hides it (no thumbnail re-rendered); Ctrl+Z shows it again;
 // - the window with the fixed state matches the baseline
-//   (ETFExplorer_engine.png: RMSE <= 4 levels, <= 2% of pixels off by > 48).
+//   (ETFExplorer_engine.png: RMSE <= 4 levels, <= 2% of pixels off by > 48);
+// - the viewports are laid out once per window size / strip height, not per
+//   frame: all the frames above did it once (SetRenderWindow); a resize and a
+//   new StripHeight each lay out once more, with the viewports they ask for.
 #include "etfImageComparison.h"
 #include "etfTestCheck.h"
 
@@ -41,6 +44,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -263,5 +267,33 @@ int main(int argc, char* argv[])
   undo << "KeyPressEvent " << mid[0] << " " << mid[1] << " 2 26 1 z\n";
   Play(interactor, undo.str());
   Check(set->GetVisibility(other) == visible, "Ctrl+Z restored the visibility");
+
+  // Layout: one for all the frames so far (the window never changed size).
+  Check(explorer->GetNumberOfFrames() > 30 && explorer->GetNumberOfLayouts() == 1,
+    "one layout for every frame at one size", explorer->GetNumberOfLayouts());
+  const auto stripFraction = [&] {
+    double viewport[4];
+    explorer->GetStripRenderer()->GetViewport(viewport);
+    return viewport[3];
+  };
+  window->SetSize(700, 500);
+  explorer->Render();
+  explorer->Render();
+  Check(explorer->GetNumberOfLayouts() == 2, "a resize lays out once", explorer->GetNumberOfLayouts());
+  Check(std::fabs(stripFraction() - 120.0 / 500.0) < 1e-12, "the strip keeps 120 pixels of 500",
+    stripFraction(), 120.0 / 500.0);
+  Check(explorer->GetPreviewStrip()->GetRectangle()[2] == 700.0f, "the strip spans the new width",
+    explorer->GetPreviewStrip()->GetRectangle()[2]);
+  explorer->SetStripHeight(100);
+  explorer->Render();
+  explorer->Render();
+  Check(explorer->GetNumberOfLayouts() == 3, "a new strip height lays out once",
+    explorer->GetNumberOfLayouts());
+  Check(std::fabs(stripFraction() - 100.0 / 500.0) < 1e-12, "the strip is 100 pixels of 500",
+    stripFraction(), 100.0 / 500.0);
+  double volumeViewport[4];
+  explorer->GetVolumeRenderer()->GetViewport(volumeViewport);
+  Check(volumeViewport[1] == stripFraction() && volumeViewport[2] == 0.5,
+    "the 3D view sits on the strip, left half", volumeViewport[1]);
   return ETF_TEST_RESULT();
 }
