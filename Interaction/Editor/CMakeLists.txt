@@ -4,17 +4,22 @@ set(classes
   vtkETFHistogramImageItem)
 
 # Plain C++ helpers (not wrapped, not installed): view mapping, ellipse
-# geometry and handle hit-testing, drawing, voxel fractions and EM actions.
+# geometry and handle hit-testing, drags, drawing, voxel fractions and EM
+# actions, the keyboard shortcuts.
 set(private_sources
   vtkETFEditorDrag.cxx
   vtkETFEditorGeometry.cxx
   vtkETFEditorMixtureActions.cxx
-  vtkETFEditorPainting.cxx)
+  vtkETFEditorMouse.cxx
+  vtkETFEditorPainting.cxx
+  vtkETFEditorShortcuts.cxx)
 set(private_headers
   vtkETFEditorDrag.h
   vtkETFEditorGeometry.h
   vtkETFEditorMixtureActions.h
-  vtkETFEditorPainting.h)
+  vtkETFEditorMouse.h
+  vtkETFEditorPainting.h
+  vtkETFEditorShortcuts.h)
 
 vtk_module_add_module(vtketf::ETFInteractionEditor
   CLASSES ${classes}

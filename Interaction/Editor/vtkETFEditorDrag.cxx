@@ -37,6 +37,34 @@ double WrapDegrees(double a)
 }
 } // namespace
 
+DragMode ChooseLeftDrag(vtkEllipsoidalGaussianTransferFunction* set, int selected,
+  const ViewMapping& view, const double scene[2], bool shift, double tolerancePixels, int& picked,
+  EllipseFrame& start, Handle& grabbed)
+{
+  picked = -1;
+  if (selected >= 0)
+  {
+    start = EllipseFrame::FromSet(set, selected);
+    grabbed = PickHandle(start, view, scene, tolerancePixels);
+    if (grabbed.Kind != HandleKind::None)
+    {
+      return grabbed.Kind == HandleKind::Rotation ? DragMode::Rotate : DragMode::Scale;
+    }
+  }
+  if (!shift)
+  {
+    double feature[2];
+    view.ToFeature(scene, feature);
+    picked = PickFunction(set, feature);
+    if (picked >= 0)
+    {
+      start = EllipseFrame::FromSet(set, picked);
+      return DragMode::Translate;
+    }
+  }
+  return shift && view.InsidePlot(scene) ? DragMode::Add : DragMode::None;
+}
+
 void DragEdit::Begin(DragMode mode, const double press[2], const EllipseFrame& start,
   const Handle& grabbed, bool scaleBoth)
 {

@@ -22,6 +22,15 @@ enum class DragMode
   Pan        // middle / right drag: the view only
 };
 
+/// What a left-button press at scene grabs: a handle of ETF selected (Scale,
+/// Rotate; grabbed says which), else without Shift the innermost ETF under
+/// the mouse (Translate; picked is its index), else with Shift a point of the
+/// plot (Add); None when it grabs nothing. start is the frame of the ETF
+/// grabbed.
+DragMode ChooseLeftDrag(vtkEllipsoidalGaussianTransferFunction* set, int selected,
+  const ViewMapping& view, const double scene[2], bool shift, double tolerancePixels, int& picked,
+  EllipseFrame& start, Handle& grabbed);
+
 class DragEdit
 {
 public:

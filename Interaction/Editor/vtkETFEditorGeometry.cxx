@@ -153,6 +153,22 @@ Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const doub
   return best;
 }
 
+int PickFunction(vtkEllipsoidalGaussianTransferFunction* set, const double feature[2])
+{
+  int best = -1;
+  double bestDistance = 1.0; // inside the 1-sigma ellipse
+  for (int i = 0; set && i < set->GetNumberOfFunctions(); ++i)
+  {
+    const double distance = EllipseFrame::FromSet(set, i).MahalanobisDistance(feature);
+    if (distance <= bestDistance)
+    {
+      bestDistance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
 bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4])
 {
   if (!set || set->GetNumberOfFunctions() == 0)

@@ -87,6 +87,10 @@ struct EllipseFrame
 Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const double scene[2],
   double tolerancePixels);
 
+/// The innermost ETF of set (smallest Mahalanobis distance) whose 1-sigma
+/// ellipse holds the feature point, or -1.
+int PickFunction(vtkEllipsoidalGaussianTransferFunction* set, const double feature[2]);
+
 /// The box of every ETF's 2-sigma axis-aligned extent (x0, x1, y0, y1);
 /// false (bounds untouched) for an empty set.
 bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4]);

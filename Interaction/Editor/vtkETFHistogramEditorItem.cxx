@@ -3,7 +3,9 @@
 #include "vtkETFEditorDrag.h"
 #include "vtkETFEditorGeometry.h"
 #include "vtkETFEditorMixtureActions.h"
+#include "vtkETFEditorMouse.h"
 #include "vtkETFEditorPainting.h"
+#include "vtkETFEditorShortcuts.h"
 #include "vtkETFEditorTextOverlay.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkETFHistogramImageItem.h"
@@ -38,7 +40,6 @@ using etf_editor::HandleKind;
 
 namespace
 {
-constexpr double HandleTolerancePixels = 7.0;
 constexpr double OpacityStep = 1.25;
 
 const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
@@ -48,6 +49,11 @@ const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
 
 struct vtkETFHistogramEditorItem::Internals
 {
+  explicit Internals(vtkETFHistogramEditorItem* item)
+    : Mouse(item, View)
+  {
+  }
+
   vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> Set;
   unsigned long SetObserver = 0;
   vtkSmartPointer<vtkGMMHistogramFilter> Filter;
@@ -58,11 +64,8 @@ struct vtkETFHistogramEditorItem::Internals
   etf_editor::ViewMapping View;
   bool ViewInitialized = false;
 
-  // The drag in progress.
-  etf_editor::DragEdit Drag;
-  bool EditOpen = false;
-  double LastScene[2] = { 0.0, 0.0 };
-  double MouseScene[2] = { -1.0, -1.0 }; // last mouse position (for "a")
+  // The mouse: the drag in progress, the last position (for "a").
+  etf_editor::MouseGestures Mouse;
 
   // Voxel fractions, computed when asked for after the set or the histogram
   // changed (not on every move of a drag: see GetReadoutText).
@@ -72,7 +75,7 @@ struct vtkETFHistogramEditorItem::Internals
 vtkStandardNewMacro(vtkETFHistogramEditorItem);
 
 vtkETFHistogramEditorItem::vtkETFHistogramEditorItem()
-  : Impl(new Internals)
+  : Impl(new Internals(this))
 {
   this->Impl->Help->SetText(GetHelpText());
   this->Impl->Help->SetAnchor(vtkETFEditorTextOverlay::CENTER);
@@ -93,25 +96,7 @@ vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
 
 const char* vtkETFHistogramEditorItem::GetHelpText()
 {
-  return "Mouse\n"
-         "  drag inside an ellipse     translate\n"
-         "  drag a square handle       scale that axis (Shift: both)\n"
-         "  drag the yellow disc       rotate\n"
-         "  Shift + drag on empty      add an ETF (drag sets its size)\n"
-         "  middle / right drag        pan\n"
-         "  wheel                      zoom\n"
-         "  Ctrl or Shift + wheel      peak opacity\n"
-         "Keys (selected ETF)\n"
-         "  d  subdivide along major axis   Del / x  delete\n"
-         "  v  hide / show                  l  lock / unlock\n"
-         "  c  next palette colour          + / -  peak opacity\n"
-         "Keys (set)\n"
-         "  a  add at the cursor            C  automatic colours\n"
-         "  i  insert one by EM             g  refit unlocked\n"
-         "  Ctrl+Z  undo     Ctrl+Shift+Z / Ctrl+Y  redo\n"
-         "  Ctrl+S  save     Ctrl+O  load (FileName)\n"
-         "  Tab / n  next ETF   Esc  none   Home / 0  reset view\n"
-         "  t  readout on/off   h / ?  this help";
+  return etf_editor::HelpText();
 }
 
 //------------------------------------------------------------------------------
@@ -122,9 +107,9 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     return;
   }
-  if (d.Drag.GetMode() != DragMode::None)
+  if (d.Mouse.GetMode() != DragMode::None)
   {
-    this->EndDrag(); // close the old set's edit before letting it go
+    d.Mouse.EndDrag(); // close the old set's edit before letting it go
   }
   this->SetSelectedFunction(-1);
   if (d.Set)
@@ -239,7 +224,7 @@ void vtkETFHistogramEditorItem::SetSelectedFunction(int index)
 
 bool vtkETFHistogramEditorItem::IsInteracting()
 {
-  return this->Impl->Drag.GetMode() != DragMode::None;
+  return this->Impl->Mouse.GetMode() != DragMode::None;
 }
 
 void vtkETFHistogramEditorItem::SelectNextFunction()
@@ -476,12 +461,12 @@ void vtkETFHistogramEditorItem::AssignAutomaticColors()
 
 bool vtkETFHistogramEditorItem::Undo()
 {
-  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Undo();
+  return this->Impl->Set && this->Impl->Mouse.GetMode() == DragMode::None && this->Impl->Set->Undo();
 }
 
 bool vtkETFHistogramEditorItem::Redo()
 {
-  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Redo();
+  return this->Impl->Set && this->Impl->Mouse.GetMode() == DragMode::None && this->Impl->Set->Redo();
 }
 
 bool vtkETFHistogramEditorItem::Save()
@@ -565,7 +550,7 @@ std::string vtkETFHistogramEditorItem::GetReadoutText()
   // set says "on release" instead of computing them on every move.
   Internals& d = *this->Impl;
   char voxels[32] = "(on release)";
-  const DragMode mode = d.Drag.GetMode();
+  const DragMode mode = d.Mouse.GetMode();
   if (mode == DragMode::None || mode == DragMode::Pan || d.Fractions.IsCurrent(set, d.Image->GetHistogram()))
   {
     std::snprintf(voxels, sizeof voxels, "%.2f %%", 100.0 * this->GetVoxelFraction(i));
@@ -640,149 +625,20 @@ bool vtkETFHistogramEditorItem::Hit(const vtkContextMouseEvent&)
   return this->GetVisible();
 }
 
-int vtkETFHistogramEditorItem::PickFunction(const double scene[2])
-{
-  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
-  if (!set)
-  {
-    return -1;
-  }
-  double feature[2];
-  this->Impl->View.ToFeature(scene, feature);
-  int best = -1;
-  double bestDistance = 1.0; // inside the 1-sigma ellipse
-  for (int i = 0; i < set->GetNumberOfFunctions(); ++i)
-  {
-    const double distance = EllipseFrame::FromSet(set, i).MahalanobisDistance(feature);
-    if (distance <= bestDistance)
-    {
-      bestDistance = distance;
-      best = i;
-    }
-  }
-  return best;
-}
-
 bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent& mouse)
 {
-  Internals& d = *this->Impl;
-  if (d.Drag.GetMode() != DragMode::None)
-  {
-    return true;
-  }
   this->UpdatePlotRectangle();
-  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
-  std::copy(scene, scene + 2, d.LastScene);
-  std::copy(scene, scene + 2, d.MouseScene);
-  double press[2];
-  d.View.ToFeature(scene, press);
-  const bool shift = (mouse.GetModifiers() & vtkContextMouseEvent::SHIFT_MODIFIER) != 0;
-
-  if (mouse.GetButton() == vtkContextMouseEvent::MIDDLE_BUTTON ||
-    mouse.GetButton() == vtkContextMouseEvent::RIGHT_BUTTON)
-  {
-    d.Drag.Begin(DragMode::Pan, press, EllipseFrame(), Handle(), false);
-    this->InvokeEvent(vtkCommand::StartInteractionEvent);
-    return true;
-  }
-  if (mouse.GetButton() != vtkContextMouseEvent::LEFT_BUTTON || !d.Set)
-  {
-    return false;
-  }
-  // What the press grabs: a handle of the selected ETF, else the innermost
-  // ETF under the mouse, else (Shift) empty space for a new ETF.
-  DragMode mode = DragMode::None;
-  EllipseFrame start;
-  Handle grabbed;
-  if (this->SelectedFunction >= 0)
-  {
-    start = EllipseFrame::FromSet(d.Set, this->SelectedFunction);
-    grabbed = etf_editor::PickHandle(start, d.View, scene, HandleTolerancePixels);
-    mode = grabbed.Kind == HandleKind::Rotation ? DragMode::Rotate
-      : grabbed.Kind != HandleKind::None         ? DragMode::Scale
-                                                 : DragMode::None;
-  }
-  if (mode == DragMode::None)
-  {
-    const int picked = shift ? -1 : this->PickFunction(scene);
-    if (picked >= 0)
-    {
-      this->SetSelectedFunction(picked);
-      start = EllipseFrame::FromSet(d.Set, picked);
-      mode = DragMode::Translate;
-    }
-    else if (shift && d.View.InsidePlot(scene))
-    {
-      mode = DragMode::Add;
-    }
-    else
-    {
-      this->SetSelectedFunction(-1);
-      return true;
-    }
-  }
-  const char* labels[] = { "", "Translate", "Scale", "Rotate", "Add", "Pan" };
-  d.Set->BeginEdit(labels[static_cast<int>(mode)]);
-  d.EditOpen = true;
-  if (mode == DragMode::Add)
-  {
-    this->AddFunctionAt(press[0], press[1]);
-  }
-  d.Drag.Begin(mode, press, start, grabbed, shift);
-  this->InvokeEvent(vtkCommand::StartInteractionEvent);
-  return true;
+  return this->Impl->Mouse.Press(mouse);
 }
 
 bool vtkETFHistogramEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse)
 {
-  Internals& d = *this->Impl;
-  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
-  std::copy(scene, scene + 2, d.MouseScene);
-  const DragMode mode = d.Drag.GetMode();
-  if (mode == DragMode::None)
-  {
-    return false;
-  }
-  if (mode == DragMode::Pan)
-  {
-    d.View.PanByPixels(scene[0] - d.LastScene[0], scene[1] - d.LastScene[1]);
-    this->Modified();
-    this->RequestRender();
-  }
-  else if (this->SelectedFunction >= 0 && this->SelectedFunction < d.Set->GetNumberOfFunctions())
-  {
-    double feature[2];
-    d.View.ToFeature(scene, feature);
-    // An added ETF is at least two pixels wide on each axis.
-    const double minimumSigma[2] = { 2.0 * d.View.UnitsPerPixel(0), 2.0 * d.View.UnitsPerPixel(1) };
-    d.Drag.Move(d.Set, this->SelectedFunction, feature, minimumSigma);
-  }
-  std::copy(scene, scene + 2, d.LastScene);
-  this->InvokeEvent(vtkCommand::InteractionEvent);
-  return true;
+  return this->Impl->Mouse.Move(mouse);
 }
 
 bool vtkETFHistogramEditorItem::MouseButtonReleaseEvent(const vtkContextMouseEvent&)
 {
-  if (this->Impl->Drag.GetMode() == DragMode::None)
-  {
-    return false;
-  }
-  this->EndDrag();
-  return true;
-}
-
-void vtkETFHistogramEditorItem::EndDrag()
-{
-  Internals& d = *this->Impl;
-  d.Drag.End();
-  if (d.EditOpen)
-  {
-    d.EditOpen = false;
-    d.Set->EndEdit();
-  }
-  this->InvokeEvent(vtkCommand::EndInteractionEvent);
-  this->RequestRender();
+  return this->Impl->Mouse.Release();
 }
 
 bool vtkETFHistogramEditorItem::MouseWheelEvent(const vtkContextMouseEvent& mouse, int delta)
@@ -801,69 +657,14 @@ bool vtkETFHistogramEditorItem::MouseWheelEvent(const vtkContextMouseEvent& mous
 bool vtkETFHistogramEditorItem::KeyPressEvent(const vtkContextKeyEvent& key)
 {
   vtkRenderWindowInteractor* interactor = key.GetInteractor();
-  if (!interactor || !interactor->GetKeySym())
+  if (!interactor || !interactor->GetKeySym() ||
+    !etf_editor::RunShortcut(this, interactor->GetKeySym(), key.GetKeyCode(),
+      interactor->GetControlKey() != 0, interactor->GetShiftKey() != 0))
   {
     return false;
   }
-  const std::string sym = interactor->GetKeySym();
-  const bool ctrl = interactor->GetControlKey() != 0;
-  const bool shift = interactor->GetShiftKey() != 0;
-  using Self = vtkETFHistogramEditorItem;
-  // keysyms (X11 names, as VTK's interactors report them) -> operation.
-  struct Shortcut
-  {
-    bool Control;
-    std::vector<std::string> Keys;
-    std::function<void(Self*)> Action;
-  };
-  static const std::vector<Shortcut> shortcuts = {
-    { true, { "z", "Z" }, nullptr }, // undo, with Shift redo: decided below
-    { true, { "y", "Y" }, [](Self* s) { s->Redo(); } },
-    { true, { "s", "S" }, [](Self* s) { s->Save(); } },
-    { true, { "o", "O" }, [](Self* s) { s->Load(); } },
-    { false, { "h", "question" }, [](Self* s) { s->SetHelpVisible(!s->GetHelpVisible()); } },
-    { false, { "t" }, [](Self* s) { s->SetReadoutVisible(!s->GetReadoutVisible()); } },
-    { false, { "d" }, [](Self* s) { s->SubdivideSelectedFunction(); } },
-    { false, { "Delete", "BackSpace", "x" }, [](Self* s) { s->RemoveSelectedFunction(); } },
-    { false, { "a" }, [](Self* s) { s->AddFunctionAtMouse(); } },
-    { false, { "v" }, [](Self* s) { s->ToggleSelectedVisibility(); } },
-    { false, { "l" }, [](Self* s) { s->ToggleSelectedLock(); } },
-    { false, { "C" }, [](Self* s) { s->AssignAutomaticColors(); } },
-    { false, { "c" }, [](Self* s) { s->CycleSelectedColor(); } },
-    { false, { "plus", "equal", "KP_Add" }, [](Self* s) { s->ChangeSelectedOpacity(1); } },
-    { false, { "minus", "KP_Subtract" }, [](Self* s) { s->ChangeSelectedOpacity(-1); } },
-    { false, { "i" }, [](Self* s) { s->InsertComponentByEM(); } },
-    { false, { "g" }, [](Self* s) { s->RefitUnlockedFunctions(); } },
-    { false, { "Tab", "n" }, [](Self* s) { s->SelectNextFunction(); } },
-    { false, { "Escape" }, [](Self* s) { s->SetSelectedFunction(-1); } },
-    { false, { "Home", "0" }, [](Self* s) { s->ResetView(); } },
-  };
-  // Shift + c is "C" on a real keyboard, but a synthesized event may say
-  // "c"; some interactors give only the character for ?, + and -.
-  const char code = key.GetKeyCode();
-  const std::string name = (sym == "c" && shift) ? "C"
-    : code == '?'                                ? "question"
-    : code == '+'                                ? "plus"
-    : code == '-'                                ? "minus"
-                                                 : sym;
-  for (const Shortcut& shortcut : shortcuts)
-  {
-    if (shortcut.Control == ctrl &&
-      std::find(shortcut.Keys.begin(), shortcut.Keys.end(), name) != shortcut.Keys.end())
-    {
-      if (!shortcut.Action)
-      {
-        shift ? this->Redo() : this->Undo();
-      }
-      else
-      {
-        shortcut.Action(this);
-      }
-      this->RequestRender();
-      return true;
-    }
-  }
-  return false;
+  this->RequestRender();
+  return true;
 }
 
 void vtkETFHistogramEditorItem::AddFunctionAtMouse()
@@ -871,7 +672,8 @@ void vtkETFHistogramEditorItem::AddFunctionAtMouse()
   this->UpdatePlotRectangle();
   const double* plot = this->Impl->View.Plot;
   const double middle[2] = { plot[0] + 0.5 * plot[2], plot[1] + 0.5 * plot[3] };
-  const double* at = this->Impl->MouseScene[0] < 0.0 ? middle : this->Impl->MouseScene;
+  const double* mouse = this->Impl->Mouse.GetMouseScene();
+  const double* at = mouse[0] < 0.0 ? middle : mouse;
   double feature[2];
   this->Impl->View.ToFeature(at, feature);
   this->AddFunctionAt(feature[0], feature[1]);

@@ -237,8 +237,6 @@ private:
   void RequestRender();
   void UpdatePlotRectangle();
   bool FitWithFilter(int insert, const char* label);
-  int PickFunction(const double scene[2]);
-  void EndDrag();
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
