@@ -11,6 +11,7 @@ set(private_sources
   vtkETFEditorGeometry.cxx
   vtkETFEditorMixtureActions.cxx
   vtkETFEditorMouse.cxx
+  vtkETFEditorOverlays.cxx
   vtkETFEditorPainting.cxx
   vtkETFEditorShortcuts.cxx)
 set(private_headers
@@ -18,6 +19,7 @@ set(private_headers
   vtkETFEditorGeometry.h
   vtkETFEditorMixtureActions.h
   vtkETFEditorMouse.h
+  vtkETFEditorOverlays.h
   vtkETFEditorPainting.h
   vtkETFEditorShortcuts.h)
 

@@ -1,12 +1,11 @@
 #include "vtkETFHistogramEditorItem.h"
 
-#include "vtkETFEditorDrag.h"
 #include "vtkETFEditorGeometry.h"
 #include "vtkETFEditorMixtureActions.h"
 #include "vtkETFEditorMouse.h"
+#include "vtkETFEditorOverlays.h"
 #include "vtkETFEditorPainting.h"
 #include "vtkETFEditorShortcuts.h"
-#include "vtkETFEditorTextOverlay.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkETFHistogramImageItem.h"
 #include "vtkETFJSONReader.h"
@@ -28,9 +27,7 @@
 #include "vtkRenderWindowInteractor.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 using etf_editor::DragMode;
@@ -58,18 +55,13 @@ struct vtkETFHistogramEditorItem::Internals
   unsigned long SetObserver = 0;
   vtkSmartPointer<vtkGMMHistogramFilter> Filter;
   vtkNew<vtkETFHistogramImageItem> Image;
-  vtkNew<vtkETFEditorTextOverlay> Readout;
-  vtkNew<vtkETFEditorTextOverlay> Help;
-  vtkNew<vtkETFEditorTextOverlay> Hint;
+  etf_editor::Overlays Overlays; // readout (and its voxel fractions), help, hint
   etf_editor::ViewMapping View;
   bool ViewInitialized = false;
 
   // The mouse: the drag in progress, the last position (for "a").
   etf_editor::MouseGestures Mouse;
 
-  // Voxel fractions, computed when asked for after the set or the histogram
-  // changed (not on every move of a drag: see GetReadoutText).
-  etf_editor::VoxelFractionCache Fractions;
 };
 
 vtkStandardNewMacro(vtkETFHistogramEditorItem);
@@ -77,12 +69,6 @@ vtkStandardNewMacro(vtkETFHistogramEditorItem);
 vtkETFHistogramEditorItem::vtkETFHistogramEditorItem()
   : Impl(new Internals(this))
 {
-  this->Impl->Help->SetText(GetHelpText());
-  this->Impl->Help->SetAnchor(vtkETFEditorTextOverlay::CENTER);
-  this->Impl->Readout->SetAnchor(vtkETFEditorTextOverlay::TOP_RIGHT);
-  this->Impl->Readout->SetFontSize(12);
-  this->Impl->Hint->SetText("h: help");
-  this->Impl->Hint->SetFontSize(11);
 }
 
 vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
@@ -126,7 +112,7 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     d.ViewInitialized = false;
   }
-  d.Fractions.Invalidate();
+  d.Overlays.InvalidateFractions();
   this->Modified();
   this->RequestRender();
 }
@@ -162,7 +148,7 @@ void vtkETFHistogramEditorItem::SetHistogram(vtkImageData* histogram)
   }
   this->Impl->Image->SetHistogram(histogram);
   this->Impl->ViewInitialized = false;
-  this->Impl->Fractions.Invalidate();
+  this->Impl->Overlays.InvalidateFractions();
   this->Modified();
   this->RequestRender();
 }
@@ -521,48 +507,18 @@ bool vtkETFHistogramEditorItem::FitWithFilter(int insert, const char* label)
 //------------------------------------------------------------------------------
 double vtkETFHistogramEditorItem::GetVoxelFraction(int index)
 {
-  Internals& d = *this->Impl;
-  if (!d.Set || index < 0 || index >= d.Set->GetNumberOfFunctions())
-  {
-    return 0.0;
-  }
-  const std::vector<double>& fractions = d.Fractions.Get(d.Set, d.Image->GetHistogram());
-  return index < static_cast<int>(fractions.size()) ? fractions[index] : 0.0;
+  return this->Impl->Overlays.VoxelFraction(this->Impl->Set, this->Impl->Image->GetHistogram(), index);
 }
 
 int vtkETFHistogramEditorItem::GetNumberOfVoxelFractionComputations()
 {
-  return this->Impl->Fractions.GetNumberOfComputations();
+  return this->Impl->Overlays.GetNumberOfVoxelFractionComputations();
 }
 
 std::string vtkETFHistogramEditorItem::GetReadoutText()
 {
-  const int i = this->SelectedFunction;
-  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
-  if (!set || i < 0)
-  {
-    return "";
-  }
-  double center[2], radii[2];
-  set->GetCenter(i, center);
-  set->GetRadii(i, radii);
-  // The fractions cost a pass over the histogram: a drag that changes the
-  // set says "on release" instead of computing them on every move.
   Internals& d = *this->Impl;
-  char voxels[32] = "(on release)";
-  const DragMode mode = d.Mouse.GetMode();
-  if (mode == DragMode::None || mode == DragMode::Pan || d.Fractions.IsCurrent(set, d.Image->GetHistogram()))
-  {
-    std::snprintf(voxels, sizeof voxels, "%.2f %%", 100.0 * this->GetVoxelFraction(i));
-  }
-  char text[512];
-  std::snprintf(text, sizeof text,
-    "ETF %d%s%s\ncentre   (%.4g, %.4g)\nradii    (%.4g, %.4g)\nangle    %.1f deg\n"
-    "opacity  %.3f\nweight   %.4f\nvoxels   %s",
-    i, set->GetVisibility(i) ? "" : "  hidden", set->GetLocked(i) ? "  locked" : "", center[0],
-    center[1], radii[0], radii[1], set->GetAngle(i), set->GetPeakOpacity(i), set->GetWeight(i),
-    voxels);
-  return text;
+  return d.Overlays.ReadoutText(d.Set, d.Image->GetHistogram(), this->SelectedFunction, d.Mouse.GetMode());
 }
 
 //------------------------------------------------------------------------------
@@ -596,24 +552,8 @@ bool vtkETFHistogramEditorItem::Paint(vtkContext2D* painter)
   }
   etf_editor::DrawAxes(painter, view, labels[0], labels[1]);
 
-  const float right = static_cast<float>(plot[0] + plot[2]) - 6.0f;
-  const float top = static_cast<float>(plot[1] + plot[3]) - 6.0f;
-  if (this->ReadoutVisible && this->SelectedFunction >= 0)
-  {
-    d.Readout->SetText(this->GetReadoutText().c_str());
-    d.Readout->SetPosition(right, top);
-    d.Readout->Paint(painter);
-  }
-  if (this->HelpVisible)
-  {
-    d.Help->SetPosition(static_cast<float>(plot[0] + 0.5 * plot[2]), static_cast<float>(plot[1] + 0.5 * plot[3]));
-    d.Help->Paint(painter);
-  }
-  else
-  {
-    d.Hint->SetPosition(static_cast<float>(plot[0]) + 6.0f, top);
-    d.Hint->Paint(painter);
-  }
+  const bool readout = this->ReadoutVisible && this->SelectedFunction >= 0;
+  d.Overlays.Paint(painter, plot, readout ? this->GetReadoutText() : std::string(), this->HelpVisible);
   return true;
 }
 

@@ -74,7 +74,6 @@
 #include <string> // For GetReadoutText
 
 class vtkEllipsoidalGaussianTransferFunction;
-class vtkETFEditorTextOverlay;
 class vtkETFHistogramImageItem;
 class vtkGMMHistogramFilter;
 class vtkImageData;
