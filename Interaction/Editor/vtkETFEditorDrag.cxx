@@ -4,6 +4,8 @@
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 
+#include "EllipseAlgebra.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -34,6 +36,34 @@ double WrapDegrees(double a)
   return a;
 }
 } // namespace
+
+DragMode ChooseLeftDrag(vtkEllipsoidalGaussianTransferFunction* set, int selected,
+  const ViewMapping& view, const double scene[2], bool shift, double tolerancePixels, int& picked,
+  EllipseFrame& start, Handle& grabbed)
+{
+  picked = -1;
+  if (selected >= 0)
+  {
+    start = EllipseFrame::FromSet(set, selected);
+    grabbed = PickHandle(start, view, scene, tolerancePixels);
+    if (grabbed.Kind != HandleKind::None)
+    {
+      return grabbed.Kind == HandleKind::Rotation ? DragMode::Rotate : DragMode::Scale;
+    }
+  }
+  if (!shift)
+  {
+    double feature[2];
+    view.ToFeature(scene, feature);
+    picked = PickFunction(set, feature);
+    if (picked >= 0)
+    {
+      start = EllipseFrame::FromSet(set, picked);
+      return DragMode::Translate;
+    }
+  }
+  return shift && view.InsidePlot(scene) ? DragMode::Add : DragMode::None;
+}
 
 void DragEdit::Begin(DragMode mode, const double press[2], const EllipseFrame& start,
   const Handle& grabbed, bool scaleBoth)
@@ -69,8 +99,10 @@ void DragEdit::Move(vtkEllipsoidalGaussianTransferFunction* set, int index, cons
       const double factor = std::max(along / radius, SmallestScale);
       const double r0 = (this->ScaleBoth || major) ? s.Radii[0] * factor : s.Radii[0];
       const double r1 = (this->ScaleBoth || !major) ? s.Radii[1] * factor : s.Radii[1];
-      double covariance[3];
-      CovarianceFromAxes(s.Major, r0, r1, covariance);
+      // The set's own radii -> covariance (Core), about the axis at the press.
+      const Eigen::Matrix2d sigma = etf::CovarianceFromRadii(
+        Eigen::Vector2d(r0, r1), vtkMath::RadiansFromDegrees(s.AngleDegrees));
+      const double covariance[3] = { sigma(0, 0), sigma(0, 1), sigma(1, 1) };
       set->SetCovariance(index, covariance);
       break;
     }

@@ -10,10 +10,6 @@
 
 namespace etf_editor
 {
-namespace
-{
-}
-
 double ViewMapping::UnitsPerPixel(int axis) const
 {
   return (this->Range[2 * axis + 1] - this->Range[2 * axis]) / this->Plot[2 + axis];
@@ -157,12 +153,20 @@ Handle PickHandle(const EllipseFrame& frame, const ViewMapping& view, const doub
   return best;
 }
 
-void CovarianceFromAxes(const double u[2], double r0, double r1, double covariance[3])
+int PickFunction(vtkEllipsoidalGaussianTransferFunction* set, const double feature[2])
 {
-  const double a = r0 * r0, b = r1 * r1;
-  covariance[0] = a * u[0] * u[0] + b * u[1] * u[1];
-  covariance[1] = (a - b) * u[0] * u[1];
-  covariance[2] = a * u[1] * u[1] + b * u[0] * u[0];
+  int best = -1;
+  double bestDistance = 1.0; // inside the 1-sigma ellipse
+  for (int i = 0; set && i < set->GetNumberOfFunctions(); ++i)
+  {
+    const double distance = EllipseFrame::FromSet(set, i).MahalanobisDistance(feature);
+    if (distance <= bestDistance)
+    {
+      bestDistance = distance;
+      best = i;
+    }
+  }
+  return best;
 }
 
 bool TwoSigmaBounds(vtkEllipsoidalGaussianTransferFunction* set, double bounds[4])

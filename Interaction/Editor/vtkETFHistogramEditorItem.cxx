@@ -1,10 +1,11 @@
 #include "vtkETFHistogramEditorItem.h"
 
-#include "vtkETFEditorDrag.h"
 #include "vtkETFEditorGeometry.h"
 #include "vtkETFEditorMixtureActions.h"
+#include "vtkETFEditorMouse.h"
+#include "vtkETFEditorOverlays.h"
 #include "vtkETFEditorPainting.h"
-#include "vtkETFEditorTextOverlay.h"
+#include "vtkETFEditorShortcuts.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkETFHistogramImageItem.h"
 #include "vtkETFJSONReader.h"
@@ -26,9 +27,7 @@
 #include "vtkRenderWindowInteractor.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 using etf_editor::DragMode;
@@ -38,7 +37,6 @@ using etf_editor::HandleKind;
 
 namespace
 {
-constexpr double HandleTolerancePixels = 7.0;
 constexpr double OpacityStep = 1.25;
 
 const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
@@ -48,38 +46,29 @@ const double Palette[8][3] = { { 0.902, 0.294, 0.208 }, { 0.302, 0.733, 0.835 },
 
 struct vtkETFHistogramEditorItem::Internals
 {
+  explicit Internals(vtkETFHistogramEditorItem* item)
+    : Mouse(item, View)
+  {
+  }
+
   vtkSmartPointer<vtkEllipsoidalGaussianTransferFunction> Set;
   unsigned long SetObserver = 0;
   vtkSmartPointer<vtkGMMHistogramFilter> Filter;
   vtkNew<vtkETFHistogramImageItem> Image;
-  vtkNew<vtkETFEditorTextOverlay> Readout;
-  vtkNew<vtkETFEditorTextOverlay> Help;
-  vtkNew<vtkETFEditorTextOverlay> Hint;
+  etf_editor::Overlays Overlays; // readout (and its voxel fractions), help, hint
   etf_editor::ViewMapping View;
   bool ViewInitialized = false;
 
-  // The drag in progress.
-  etf_editor::DragEdit Drag;
-  bool EditOpen = false;
-  double LastScene[2] = { 0.0, 0.0 };
-  double MouseScene[2] = { -1.0, -1.0 }; // last mouse position (for "a")
+  // The mouse: the drag in progress, the last position (for "a").
+  etf_editor::MouseGestures Mouse;
 
-  // Voxel fractions, recomputed when the set or the histogram changes.
-  std::vector<double> Fractions;
-  vtkMTimeType FractionsTime = 0;
 };
 
 vtkStandardNewMacro(vtkETFHistogramEditorItem);
 
 vtkETFHistogramEditorItem::vtkETFHistogramEditorItem()
-  : Impl(new Internals)
+  : Impl(new Internals(this))
 {
-  this->Impl->Help->SetText(GetHelpText());
-  this->Impl->Help->SetAnchor(vtkETFEditorTextOverlay::CENTER);
-  this->Impl->Readout->SetAnchor(vtkETFEditorTextOverlay::TOP_RIGHT);
-  this->Impl->Readout->SetFontSize(12);
-  this->Impl->Hint->SetText("h: help");
-  this->Impl->Hint->SetFontSize(11);
 }
 
 vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
@@ -93,25 +82,7 @@ vtkETFHistogramEditorItem::~vtkETFHistogramEditorItem()
 
 const char* vtkETFHistogramEditorItem::GetHelpText()
 {
-  return "Mouse\n"
-         "  drag inside an ellipse     translate\n"
-         "  drag a square handle       scale that axis (Shift: both)\n"
-         "  drag the yellow disc       rotate\n"
-         "  Shift + drag on empty      add an ETF (drag sets its size)\n"
-         "  middle / right drag        pan\n"
-         "  wheel                      zoom\n"
-         "  Ctrl or Shift + wheel      peak opacity\n"
-         "Keys (selected ETF)\n"
-         "  d  subdivide along major axis   Del / x  delete\n"
-         "  v  hide / show                  l  lock / unlock\n"
-         "  c  next palette colour          + / -  peak opacity\n"
-         "Keys (set)\n"
-         "  a  add at the cursor            C  automatic colours\n"
-         "  i  insert one by EM             g  refit unlocked\n"
-         "  Ctrl+Z  undo     Ctrl+Shift+Z / Ctrl+Y  redo\n"
-         "  Ctrl+S  save     Ctrl+O  load (FileName)\n"
-         "  Tab / n  next ETF   Esc  none   Home / 0  reset view\n"
-         "  t  readout on/off   h / ?  this help";
+  return etf_editor::HelpText();
 }
 
 //------------------------------------------------------------------------------
@@ -122,9 +93,9 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     return;
   }
-  if (d.Drag.GetMode() != DragMode::None)
+  if (d.Mouse.GetMode() != DragMode::None)
   {
-    this->EndDrag(); // close the old set's edit before letting it go
+    d.Mouse.EndDrag(); // close the old set's edit before letting it go
   }
   this->SetSelectedFunction(-1);
   if (d.Set)
@@ -141,7 +112,7 @@ void vtkETFHistogramEditorItem::SetTransferFunction(vtkEllipsoidalGaussianTransf
   {
     d.ViewInitialized = false;
   }
-  d.FractionsTime = 0;
+  d.Overlays.InvalidateFractions();
   this->Modified();
   this->RequestRender();
 }
@@ -177,7 +148,7 @@ void vtkETFHistogramEditorItem::SetHistogram(vtkImageData* histogram)
   }
   this->Impl->Image->SetHistogram(histogram);
   this->Impl->ViewInitialized = false;
-  this->Impl->FractionsTime = 0;
+  this->Impl->Overlays.InvalidateFractions();
   this->Modified();
   this->RequestRender();
 }
@@ -239,7 +210,7 @@ void vtkETFHistogramEditorItem::SetSelectedFunction(int index)
 
 bool vtkETFHistogramEditorItem::IsInteracting()
 {
-  return this->Impl->Drag.GetMode() != DragMode::None;
+  return this->Impl->Mouse.GetMode() != DragMode::None;
 }
 
 void vtkETFHistogramEditorItem::SelectNextFunction()
@@ -476,12 +447,12 @@ void vtkETFHistogramEditorItem::AssignAutomaticColors()
 
 bool vtkETFHistogramEditorItem::Undo()
 {
-  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Undo();
+  return this->Impl->Set && this->Impl->Mouse.GetMode() == DragMode::None && this->Impl->Set->Undo();
 }
 
 bool vtkETFHistogramEditorItem::Redo()
 {
-  return this->Impl->Set && this->Impl->Drag.GetMode() == DragMode::None && this->Impl->Set->Redo();
+  return this->Impl->Set && this->Impl->Mouse.GetMode() == DragMode::None && this->Impl->Set->Redo();
 }
 
 bool vtkETFHistogramEditorItem::Save()
@@ -536,41 +507,18 @@ bool vtkETFHistogramEditorItem::FitWithFilter(int insert, const char* label)
 //------------------------------------------------------------------------------
 double vtkETFHistogramEditorItem::GetVoxelFraction(int index)
 {
-  Internals& d = *this->Impl;
-  vtkImageData* histogram = d.Image->GetHistogram();
-  if (!d.Set || !histogram || index < 0 || index >= d.Set->GetNumberOfFunctions())
-  {
-    return 0.0;
-  }
-  const vtkMTimeType time = std::max(d.Set->GetMTime(), histogram->GetMTime());
-  if (time > d.FractionsTime ||
-    d.Fractions.size() != static_cast<std::size_t>(d.Set->GetNumberOfFunctions()))
-  {
-    d.FractionsTime = time;
-    d.Fractions = etf_editor::VoxelFractions(d.Set, histogram);
-  }
-  return index < static_cast<int>(d.Fractions.size()) ? d.Fractions[index] : 0.0;
+  return this->Impl->Overlays.VoxelFraction(this->Impl->Set, this->Impl->Image->GetHistogram(), index);
+}
+
+int vtkETFHistogramEditorItem::GetNumberOfVoxelFractionComputations()
+{
+  return this->Impl->Overlays.GetNumberOfVoxelFractionComputations();
 }
 
 std::string vtkETFHistogramEditorItem::GetReadoutText()
 {
-  const int i = this->SelectedFunction;
-  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
-  if (!set || i < 0)
-  {
-    return "";
-  }
-  double center[2], radii[2];
-  set->GetCenter(i, center);
-  set->GetRadii(i, radii);
-  char text[512];
-  std::snprintf(text, sizeof text,
-    "ETF %d%s%s\ncentre   (%.4g, %.4g)\nradii    (%.4g, %.4g)\nangle    %.1f deg\n"
-    "opacity  %.3f\nweight   %.4f\nvoxels   %.2f %%",
-    i, set->GetVisibility(i) ? "" : "  hidden", set->GetLocked(i) ? "  locked" : "", center[0],
-    center[1], radii[0], radii[1], set->GetAngle(i), set->GetPeakOpacity(i), set->GetWeight(i),
-    100.0 * this->GetVoxelFraction(i));
-  return text;
+  Internals& d = *this->Impl;
+  return d.Overlays.ReadoutText(d.Set, d.Image->GetHistogram(), this->SelectedFunction, d.Mouse.GetMode());
 }
 
 //------------------------------------------------------------------------------
@@ -604,24 +552,8 @@ bool vtkETFHistogramEditorItem::Paint(vtkContext2D* painter)
   }
   etf_editor::DrawAxes(painter, view, labels[0], labels[1]);
 
-  const float right = static_cast<float>(plot[0] + plot[2]) - 6.0f;
-  const float top = static_cast<float>(plot[1] + plot[3]) - 6.0f;
-  if (this->ReadoutVisible && this->SelectedFunction >= 0)
-  {
-    d.Readout->SetText(this->GetReadoutText().c_str());
-    d.Readout->SetPosition(right, top);
-    d.Readout->Paint(painter);
-  }
-  if (this->HelpVisible)
-  {
-    d.Help->SetPosition(static_cast<float>(plot[0] + 0.5 * plot[2]), static_cast<float>(plot[1] + 0.5 * plot[3]));
-    d.Help->Paint(painter);
-  }
-  else
-  {
-    d.Hint->SetPosition(static_cast<float>(plot[0]) + 6.0f, top);
-    d.Hint->Paint(painter);
-  }
+  const bool readout = this->ReadoutVisible && this->SelectedFunction >= 0;
+  d.Overlays.Paint(painter, plot, readout ? this->GetReadoutText() : std::string(), this->HelpVisible);
   return true;
 }
 
@@ -633,149 +565,20 @@ bool vtkETFHistogramEditorItem::Hit(const vtkContextMouseEvent&)
   return this->GetVisible();
 }
 
-int vtkETFHistogramEditorItem::PickFunction(const double scene[2])
-{
-  vtkEllipsoidalGaussianTransferFunction* set = this->Impl->Set;
-  if (!set)
-  {
-    return -1;
-  }
-  double feature[2];
-  this->Impl->View.ToFeature(scene, feature);
-  int best = -1;
-  double bestDistance = 1.0; // inside the 1-sigma ellipse
-  for (int i = 0; i < set->GetNumberOfFunctions(); ++i)
-  {
-    const double distance = EllipseFrame::FromSet(set, i).MahalanobisDistance(feature);
-    if (distance <= bestDistance)
-    {
-      bestDistance = distance;
-      best = i;
-    }
-  }
-  return best;
-}
-
 bool vtkETFHistogramEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent& mouse)
 {
-  Internals& d = *this->Impl;
-  if (d.Drag.GetMode() != DragMode::None)
-  {
-    return true;
-  }
   this->UpdatePlotRectangle();
-  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
-  std::copy(scene, scene + 2, d.LastScene);
-  std::copy(scene, scene + 2, d.MouseScene);
-  double press[2];
-  d.View.ToFeature(scene, press);
-  const bool shift = (mouse.GetModifiers() & vtkContextMouseEvent::SHIFT_MODIFIER) != 0;
-
-  if (mouse.GetButton() == vtkContextMouseEvent::MIDDLE_BUTTON ||
-    mouse.GetButton() == vtkContextMouseEvent::RIGHT_BUTTON)
-  {
-    d.Drag.Begin(DragMode::Pan, press, EllipseFrame(), Handle(), false);
-    this->InvokeEvent(vtkCommand::StartInteractionEvent);
-    return true;
-  }
-  if (mouse.GetButton() != vtkContextMouseEvent::LEFT_BUTTON || !d.Set)
-  {
-    return false;
-  }
-  // What the press grabs: a handle of the selected ETF, else the innermost
-  // ETF under the mouse, else (Shift) empty space for a new ETF.
-  DragMode mode = DragMode::None;
-  EllipseFrame start;
-  Handle grabbed;
-  if (this->SelectedFunction >= 0)
-  {
-    start = EllipseFrame::FromSet(d.Set, this->SelectedFunction);
-    grabbed = etf_editor::PickHandle(start, d.View, scene, HandleTolerancePixels);
-    mode = grabbed.Kind == HandleKind::Rotation ? DragMode::Rotate
-      : grabbed.Kind != HandleKind::None         ? DragMode::Scale
-                                                 : DragMode::None;
-  }
-  if (mode == DragMode::None)
-  {
-    const int picked = shift ? -1 : this->PickFunction(scene);
-    if (picked >= 0)
-    {
-      this->SetSelectedFunction(picked);
-      start = EllipseFrame::FromSet(d.Set, picked);
-      mode = DragMode::Translate;
-    }
-    else if (shift && d.View.InsidePlot(scene))
-    {
-      mode = DragMode::Add;
-    }
-    else
-    {
-      this->SetSelectedFunction(-1);
-      return true;
-    }
-  }
-  const char* labels[] = { "", "Translate", "Scale", "Rotate", "Add", "Pan" };
-  d.Set->BeginEdit(labels[static_cast<int>(mode)]);
-  d.EditOpen = true;
-  if (mode == DragMode::Add)
-  {
-    this->AddFunctionAt(press[0], press[1]);
-  }
-  d.Drag.Begin(mode, press, start, grabbed, shift);
-  this->InvokeEvent(vtkCommand::StartInteractionEvent);
-  return true;
+  return this->Impl->Mouse.Press(mouse);
 }
 
 bool vtkETFHistogramEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse)
 {
-  Internals& d = *this->Impl;
-  const double scene[2] = { mouse.GetPos()[0], mouse.GetPos()[1] };
-  std::copy(scene, scene + 2, d.MouseScene);
-  const DragMode mode = d.Drag.GetMode();
-  if (mode == DragMode::None)
-  {
-    return false;
-  }
-  if (mode == DragMode::Pan)
-  {
-    d.View.PanByPixels(scene[0] - d.LastScene[0], scene[1] - d.LastScene[1]);
-    this->Modified();
-    this->RequestRender();
-  }
-  else if (this->SelectedFunction >= 0 && this->SelectedFunction < d.Set->GetNumberOfFunctions())
-  {
-    double feature[2];
-    d.View.ToFeature(scene, feature);
-    // An added ETF is at least two pixels wide on each axis.
-    const double minimumSigma[2] = { 2.0 * d.View.UnitsPerPixel(0), 2.0 * d.View.UnitsPerPixel(1) };
-    d.Drag.Move(d.Set, this->SelectedFunction, feature, minimumSigma);
-  }
-  std::copy(scene, scene + 2, d.LastScene);
-  this->InvokeEvent(vtkCommand::InteractionEvent);
-  return true;
+  return this->Impl->Mouse.Move(mouse);
 }
 
 bool vtkETFHistogramEditorItem::MouseButtonReleaseEvent(const vtkContextMouseEvent&)
 {
-  if (this->Impl->Drag.GetMode() == DragMode::None)
-  {
-    return false;
-  }
-  this->EndDrag();
-  return true;
-}
-
-void vtkETFHistogramEditorItem::EndDrag()
-{
-  Internals& d = *this->Impl;
-  d.Drag.End();
-  if (d.EditOpen)
-  {
-    d.EditOpen = false;
-    d.Set->EndEdit();
-  }
-  this->InvokeEvent(vtkCommand::EndInteractionEvent);
-  this->RequestRender();
+  return this->Impl->Mouse.Release();
 }
 
 bool vtkETFHistogramEditorItem::MouseWheelEvent(const vtkContextMouseEvent& mouse, int delta)
@@ -794,69 +597,14 @@ bool vtkETFHistogramEditorItem::MouseWheelEvent(const vtkContextMouseEvent& mous
 bool vtkETFHistogramEditorItem::KeyPressEvent(const vtkContextKeyEvent& key)
 {
   vtkRenderWindowInteractor* interactor = key.GetInteractor();
-  if (!interactor || !interactor->GetKeySym())
+  if (!interactor || !interactor->GetKeySym() ||
+    !etf_editor::RunShortcut(this, interactor->GetKeySym(), key.GetKeyCode(),
+      interactor->GetControlKey() != 0, interactor->GetShiftKey() != 0))
   {
     return false;
   }
-  const std::string sym = interactor->GetKeySym();
-  const bool ctrl = interactor->GetControlKey() != 0;
-  const bool shift = interactor->GetShiftKey() != 0;
-  using Self = vtkETFHistogramEditorItem;
-  // keysyms (X11 names, as VTK's interactors report them) -> operation.
-  struct Shortcut
-  {
-    bool Control;
-    std::vector<std::string> Keys;
-    std::function<void(Self*)> Action;
-  };
-  static const std::vector<Shortcut> shortcuts = {
-    { true, { "z", "Z" }, nullptr }, // undo, with Shift redo: decided below
-    { true, { "y", "Y" }, [](Self* s) { s->Redo(); } },
-    { true, { "s", "S" }, [](Self* s) { s->Save(); } },
-    { true, { "o", "O" }, [](Self* s) { s->Load(); } },
-    { false, { "h", "question" }, [](Self* s) { s->SetHelpVisible(!s->GetHelpVisible()); } },
-    { false, { "t" }, [](Self* s) { s->SetReadoutVisible(!s->GetReadoutVisible()); } },
-    { false, { "d" }, [](Self* s) { s->SubdivideSelectedFunction(); } },
-    { false, { "Delete", "BackSpace", "x" }, [](Self* s) { s->RemoveSelectedFunction(); } },
-    { false, { "a" }, [](Self* s) { s->AddFunctionAtMouse(); } },
-    { false, { "v" }, [](Self* s) { s->ToggleSelectedVisibility(); } },
-    { false, { "l" }, [](Self* s) { s->ToggleSelectedLock(); } },
-    { false, { "C" }, [](Self* s) { s->AssignAutomaticColors(); } },
-    { false, { "c" }, [](Self* s) { s->CycleSelectedColor(); } },
-    { false, { "plus", "equal", "KP_Add" }, [](Self* s) { s->ChangeSelectedOpacity(1); } },
-    { false, { "minus", "KP_Subtract" }, [](Self* s) { s->ChangeSelectedOpacity(-1); } },
-    { false, { "i" }, [](Self* s) { s->InsertComponentByEM(); } },
-    { false, { "g" }, [](Self* s) { s->RefitUnlockedFunctions(); } },
-    { false, { "Tab", "n" }, [](Self* s) { s->SelectNextFunction(); } },
-    { false, { "Escape" }, [](Self* s) { s->SetSelectedFunction(-1); } },
-    { false, { "Home", "0" }, [](Self* s) { s->ResetView(); } },
-  };
-  // Shift + c is "C" on a real keyboard, but a synthesized event may say
-  // "c"; some interactors give only the character for ?, + and -.
-  const char code = key.GetKeyCode();
-  const std::string name = (sym == "c" && shift) ? "C"
-    : code == '?'                                ? "question"
-    : code == '+'                                ? "plus"
-    : code == '-'                                ? "minus"
-                                                 : sym;
-  for (const Shortcut& shortcut : shortcuts)
-  {
-    if (shortcut.Control == ctrl &&
-      std::find(shortcut.Keys.begin(), shortcut.Keys.end(), name) != shortcut.Keys.end())
-    {
-      if (!shortcut.Action)
-      {
-        shift ? this->Redo() : this->Undo();
-      }
-      else
-      {
-        shortcut.Action(this);
-      }
-      this->RequestRender();
-      return true;
-    }
-  }
-  return false;
+  this->RequestRender();
+  return true;
 }
 
 void vtkETFHistogramEditorItem::AddFunctionAtMouse()
@@ -864,7 +612,8 @@ void vtkETFHistogramEditorItem::AddFunctionAtMouse()
   this->UpdatePlotRectangle();
   const double* plot = this->Impl->View.Plot;
   const double middle[2] = { plot[0] + 0.5 * plot[2], plot[1] + 0.5 * plot[3] };
-  const double* at = this->Impl->MouseScene[0] < 0.0 ? middle : this->Impl->MouseScene;
+  const double* mouse = this->Impl->Mouse.GetMouseScene();
+  const double* at = mouse[0] < 0.0 ? middle : mouse;
   double feature[2];
   this->Impl->View.ToFeature(at, feature);
   this->AddFunctionAt(feature[0], feature[1]);
