@@ -73,9 +73,8 @@ private:
 /// unless every one is singular). With histogram bin centres weighted by
 /// their voxel counts: the fraction of the voxels each component "owns".
 /// All zeros for an empty mixture or a zero total weight. One LLT per
-/// component, then O(samples x components). The histogram editor's readout
-/// uses it; vtkGMMHistogramFilter's VoxelFraction column still has its own
-/// copy (Filters/Mixture/etfMixtureFit.cxx), to be switched to this one.
+/// component, then O(samples x components). vtkGMMHistogramFilter's
+/// VoxelFraction column and the histogram editor's readout both use it.
 std::vector<double> VoxelFractions(const GaussianMixture& mixture, const WeightedSamples& samples);
 
 } // namespace etf

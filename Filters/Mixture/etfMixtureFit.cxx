@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -286,41 +285,6 @@ etf::WeightedSamples LogWeighted(const etf::WeightedSamples& counts)
     w = std::log1p(w);
   }
   return weighted;
-}
-
-std::vector<double> VoxelFractions(const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts)
-{
-  std::vector<double> owned(mixture.Size(), 0.0);
-  const double total = counts.TotalWeight();
-  if (mixture.Empty() || !(total > 0.0))
-  {
-    return owned;
-  }
-  std::vector<double> logWeights(mixture.Size());
-  for (std::size_t j = 0; j < mixture.Size(); ++j)
-  {
-    logWeights[j] = std::log(std::max(mixture[j].Weight, 1e-300));
-  }
-  for (std::size_t i = 0; i < counts.Size(); ++i)
-  {
-    std::size_t best = 0;
-    double bestLog = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < mixture.Size(); ++j)
-    {
-      const double l = logWeights[j] + mixture.ComponentLogDensity(j, counts.Point(i));
-      if (l > bestLog)
-      {
-        bestLog = l;
-        best = j;
-      }
-    }
-    owned[best] += counts.Weights[i];
-  }
-  for (double& f : owned)
-  {
-    f /= total;
-  }
-  return owned;
 }
 
 double MeanVoxelSize(vtkImageData* image)

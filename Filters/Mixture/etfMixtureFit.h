@@ -69,10 +69,6 @@ void ApplyMixtureKeepingLockedEdits(vtkEllipsoidalGaussianTransferFunction* set,
 /// The samples with each weight w replaced by log(1 + w) (LOG_COUNTS).
 etf::WeightedSamples LogWeighted(const etf::WeightedSamples& counts);
 
-/// Per component, the fraction of the total count whose sample it wins by
-/// posterior probability (the fraction of voxels it "owns").
-std::vector<double> VoxelFractions(const etf::GaussianMixture& mixture, const etf::WeightedSamples& counts);
-
 /// The mean voxel spacing of an image (1 when none is usable).
 double MeanVoxelSize(vtkImageData* image);
 

@@ -624,7 +624,7 @@ void vtkGMMHistogramFilter::Internals::WriteOutputs(vtkGMMHistogramFilter* self,
   provenance.FeatureSpace = h->GetUsedFeatureSpace();
   provenance.FittingMode = self->FittingMode == MULTI_ROUND ? "MultiRound" : "OneRound";
   provenance.Weighting = self->GetBinWeightingAsString();
-  provenance.VoxelFractions = etf_filters::VoxelFractions(mixture, self->Impl->Stage.GetSamples());
+  provenance.VoxelFractions = etf::VoxelFractions(mixture, self->Impl->Stage.GetSamples());
   h->GetBinWidths(provenance.BinWidths);
   h->GetUsedRange(0, provenance.UsedRange);
   h->GetUsedRange(1, provenance.UsedRange + 2);
