@@ -40,7 +40,8 @@ namespace
 class VoxelFeatureField : public etf::FeatureSampler
 {
 public:
-  bool Build(vtkImageData* image, vtkETFFeatureSpace* space, std::string& error)
+  bool Build(
+    vtkImageData* image, vtkETFFeatureSpace* space, bool voxelMagnitudes, std::string& error)
   {
     const bool twoFields = space->GetMode() == vtkETFFeatureSpace::TWO_FIELDS;
     vtkDataArray* arrays[2] = { nullptr, nullptr };
@@ -91,6 +92,19 @@ public:
     if (this->Gradient)
     {
       this->ComputeCentralDifferences();
+      if (voxelMagnitudes)
+      {
+        // INTERPOLATED_VOXEL_MAGNITUDE: (|g|, 0, 0) per voxel, so that the
+        // magnitude of the interpolated triple is the trilinear
+        // interpolation of the (non-negative) voxel magnitudes.
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          double* g = &this->Field[i * 4 + 1];
+          g[0] = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+          g[1] = 0.0;
+          g[2] = 0.0;
+        }
+      }
     }
     return true;
   }
@@ -258,6 +272,7 @@ struct vtkEllipsoidalGaussianReferenceRenderer::Internals
   vtkMTimeType FieldSpaceTime = 0;
   vtkImageData* FieldInput = nullptr;
   vtkETFFeatureSpace* FieldSpace = nullptr;
+  int FieldDefinition = -1;
   // The feature space without a transfer function (EvaluateFeatures).
   vtkNew<vtkETFFeatureSpace> DefaultSpace;
 
@@ -267,19 +282,24 @@ struct vtkEllipsoidalGaussianReferenceRenderer::Internals
   }
 
   // Builds the field when the input or the feature space changed.
-  bool PrepareField(std::string& error)
+  bool PrepareField(int definition, std::string& error)
   {
     vtkETFFeatureSpace* space = this->Space();
     if (this->FieldInput == this->Input && this->FieldSpace == space &&
+      this->FieldDefinition == definition &&
       this->FieldTime >= this->Input->GetMTime() && this->FieldSpaceTime == space->GetMTime())
     {
       return true;
     }
     this->FieldInput = nullptr;
-    if (!this->Field.Build(this->Input, space, error))
+    if (!this->Field.Build(this->Input, space,
+          definition ==
+            vtkEllipsoidalGaussianReferenceRenderer::INTERPOLATED_VOXEL_MAGNITUDE,
+          error))
     {
       return false;
     }
+    this->FieldDefinition = definition;
     this->FieldInput = this->Input;
     this->FieldSpace = space;
     this->FieldTime = this->Input->GetMTime();
@@ -376,7 +396,7 @@ bool vtkEllipsoidalGaussianReferenceRenderer::EvaluateFeatures(
   const double worldPoint[3], double features[2])
 {
   std::string error;
-  if (!this->Impl->Input || !this->Impl->PrepareField(error))
+  if (!this->Impl->Input || !this->Impl->PrepareField(this->GradientMagnitudeDefinition, error))
   {
     return false;
   }
@@ -406,7 +426,7 @@ bool vtkEllipsoidalGaussianReferenceRenderer::Render()
     return false;
   }
   std::string error;
-  if (!impl.PrepareField(error))
+  if (!impl.PrepareField(this->GradientMagnitudeDefinition, error))
   {
     vtkErrorMacro(<< "Cannot render: " << error << ".");
     return false;
@@ -548,5 +568,10 @@ void vtkEllipsoidalGaussianReferenceRenderer::PrintSelf(ostream& os, vtkIndent i
   os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";
   os << indent << "TerminationTransmittance: " << this->TerminationTransmittance << "\n";
   os << indent << "ColorQuadratureNodes: " << this->ColorQuadratureNodes << "\n";
+  os << indent << "GradientMagnitudeDefinition: "
+     << (this->GradientMagnitudeDefinition == INTERPOLATED_VOXEL_MAGNITUDE
+            ? "InterpolatedVoxelMagnitude"
+            : "MagnitudeOfInterpolatedGradient")
+     << "\n";
   os << indent << "LastSubSteps: " << this->LastSubSteps << "\n";
 }

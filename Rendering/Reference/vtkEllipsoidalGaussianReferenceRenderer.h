@@ -117,6 +117,25 @@ public:
   vtkGetMacro(ColorQuadratureNodes, int);
   ///@}
 
+  enum GradientMagnitudeDefinitions
+  {
+    MAGNITUDE_OF_INTERPOLATED_GRADIENT = 0,
+    INTERPOLATED_VOXEL_MAGNITUDE = 1
+  };
+
+  ///@{
+  /**
+   * The gradient-magnitude feature (VALUE_GRADIENT_MAGNITUDE) at a point.
+   * MAGNITUDE_OF_INTERPOLATED_GRADIENT (default): |trilinear interpolation of
+   * the voxel central-difference gradients|, what the GPU mapper's
+   * ON_THE_FLY computes. INTERPOLATED_VOXEL_MAGNITUDE: the trilinear
+   * interpolation of the voxel |gradient| (the histogram's per-voxel
+   * magnitude), what the mapper's UPLOADED reads; it is >= the other.
+   */
+  vtkSetClampMacro(GradientMagnitudeDefinition, int, 0, 1);
+  vtkGetMacro(GradientMagnitudeDefinition, int);
+  ///@}
+
   /** Render; false (with vtkErrorMacro) on missing or invalid input. */
   bool Render();
 
@@ -145,6 +164,7 @@ protected:
   double RelativeTolerance = 0.0;
   double TerminationTransmittance = 1e-7;
   int ColorQuadratureNodes = 0;
+  int GradientMagnitudeDefinition = MAGNITUDE_OF_INTERPOLATED_GRADIENT;
   long long LastSubSteps = 0;
 
 private:

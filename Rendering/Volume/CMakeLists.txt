@@ -30,6 +30,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
   SOURCES
     vtkEllipsoidalGaussianVolumeBlocks.cxx
     vtkEllipsoidalGaussianVolumeFunctions.cxx
+    vtkEllipsoidalGaussianVolumeGradientImage.cxx
     vtkEllipsoidalGaussianVolumeInput.cxx
     vtkEllipsoidalGaussianVolumeLighting.cxx
     vtkEllipsoidalGaussianVolumeShader.cxx
@@ -37,6 +38,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
   PRIVATE_HEADERS
     vtkEllipsoidalGaussianVolumeBlocks.h
     vtkEllipsoidalGaussianVolumeFunctions.h
+    vtkEllipsoidalGaussianVolumeGradientImage.h
     vtkEllipsoidalGaussianVolumeInput.h
     vtkEllipsoidalGaussianVolumeLighting.h
     vtkEllipsoidalGaussianVolumeShader.h

@@ -3,6 +3,7 @@
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeBlocks.h"
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
+#include "vtkEllipsoidalGaussianVolumeGradientImage.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
@@ -11,11 +12,13 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkETFFeatureSpace.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
@@ -68,6 +71,8 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
   bool FlagsValid = false;
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
+  vtkEllipsoidalGaussianVolumeGradientImage Gradient; // UPLOADED: (value, |grad|)
+  bool Uploaded = false; // the last prepared render read the uploaded |grad|
   // The block lists as an RGBA8 texture of (2 nx, ny, nz) texels, uploaded
   // when the lists change (ListsUploaded false) and bound around the
   // superclass's render.
@@ -181,6 +186,35 @@ void vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode(int mode)
 }
 
 //------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource(int source)
+{
+  if (source != ON_THE_FLY && source != UPLOADED)
+  {
+    vtkErrorMacro(<< "SetGradientMagnitudeSource(" << source
+                  << "): not ON_THE_FLY (0) or UPLOADED (1); it stays "
+                  << this->GetGradientMagnitudeSourceAsString());
+    return;
+  }
+  if (this->GradientMagnitudeSource != source)
+  {
+    this->GradientMagnitudeSource = source;
+    this->Modified(); // a shader change: the superclass rebuilds
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkEllipsoidalGaussianVolumeMapper::GetGradientMagnitudeSourceAsString()
+{
+  return this->GradientMagnitudeSource == UPLOADED ? "Uploaded" : "OnTheFly";
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkEllipsoidalGaussianVolumeMapper::GetUploadedGradientImage()
+{
+  return this->Impl->Gradient.GetImage();
+}
+
+//------------------------------------------------------------------------------
 const char* vtkEllipsoidalGaussianVolumeMapper::GetIntegrationModeAsString()
 {
   switch (this->IntegrationMode)
@@ -263,7 +297,10 @@ int vtkEllipsoidalGaussianVolumeMapper::GetRenderedFunctionIndex(int i)
 
 vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 {
-  return this->Impl->Blocks.GetNumberOfNonFiniteValues();
+  // UPLOADED builds the boxes from the (value, |grad|) image, whose |grad|
+  // is NaN around each non-finite value: count the values read instead.
+  return this->Impl->Uploaded ? this->Impl->Gradient.GetNumberOfNonFiniteValues()
+                              : this->Impl->Blocks.GetNumberOfNonFiniteValues();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
@@ -334,15 +371,45 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   const bool twoFields = impl.Input.GetTwoFields();
   const int* components = impl.Input.GetComponents();
 
+  // UPLOADED: the (value, |grad|) image, once per input change; with it the
+  // blocks' boxes are [min, max] of the voxel value and |grad| over each
+  // block and its margin (the two-field boxes of that image), which bound
+  // the trilinear samples the shader reads.
+  impl.Uploaded = !twoFields && this->GradientMagnitudeSource == UPLOADED;
+  vtkImageData* boxInput = input;
+  vtkDataArray* boxScalars = scalars;
+  const int uploadedComponents[2] = { 0, 1 };
+  if (impl.Uploaded)
+  {
+    std::string gradientError;
+    if (impl.Gradient.Update(input, scalars, components[0], gradientError) && gradientError.empty())
+    {
+      ++this->NumberOfGradientComputations;
+    }
+    if (!impl.Gradient.GetArray())
+    {
+      vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+      return false;
+    }
+    boxInput = impl.Gradient.GetImage();
+    boxScalars = impl.Gradient.GetArray();
+  }
+  else
+  {
+    impl.Gradient.Release();
+  }
+
   // Block grid and the count of non-finite values: once per input change.
-  if (impl.Blocks.Update(input, scalars, twoFields, components))
+  if (impl.Blocks.Update(boxInput, boxScalars, twoFields || impl.Uploaded,
+        impl.Uploaded ? uploadedComponents : components))
   {
     impl.FlagsValid = false;
     ++this->NumberOfInputScans;
-    if (impl.Blocks.GetNumberOfNonFiniteValues() > 0)
+    if (this->GetNumberOfNonFiniteValues() > 0)
     {
-      vtkWarningMacro(<< impl.Blocks.GetNumberOfNonFiniteValues() << " of "
-                      << impl.Blocks.GetNumberOfValues()
+      vtkWarningMacro(<< this->GetNumberOfNonFiniteValues() << " of "
+                      << (impl.Uploaded ? input->GetNumberOfPoints()
+                                        : impl.Blocks.GetNumberOfValues())
                       << " input values read are NaN or infinite: they are treated as "
                          "transparent (a sample whose value or gradient reads one is not "
                          "composited, nor the segments that start or end at it).");
@@ -376,8 +443,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   configuration.AdaptiveLength =
     this->IntegrationMode == ADAPTIVE ? this->AdaptiveThreshold : configuration.AdaptiveLength;
   configuration.TwoFields = twoFields;
-  configuration.Components[0] = components[0];
-  configuration.Components[1] = components[1];
+  configuration.UploadedGradient = impl.Uploaded;
+  configuration.Components[0] = impl.Uploaded ? 0 : components[0];
+  configuration.Components[1] = impl.Uploaded ? 1 : components[1];
   configuration.Skipping = this->EmptySpaceSkipping;
   configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
@@ -485,7 +553,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
-    vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(scalars->GetDataType()),
+    vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(
+      (impl.Uploaded ? boxScalars : scalars)->GetDataType()),
     this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping ? &impl.Blocks : nullptr);
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader
@@ -531,6 +600,7 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
       vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
         "etf_blockMasks", lists->GetTextureUnit());
     }
+    this->SubstituteRenderedScalars(impl.Uploaded);
     this->Superclass::GPURender(ren, vol);
     if (lists)
     {
@@ -545,6 +615,58 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
     ++this->NumberOfShaderBuilds;
   }
   this->CountUploads();
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded)
+{
+  // The superclass renders TransformedInputs[0], its shallow copy of the
+  // input (remade when the input changes), through the mapper's scalar
+  // selection. The (value, |grad|) array carries the rendered array's name
+  // and replaces it in the copy's point data (vtkFieldData::AddArray replaces
+  // an array of the same name in place: same index, so selection by name or
+  // id finds it; SetScalars when it was the active scalars). The input itself
+  // is never changed. A new array differs from the texture's loaded scalars,
+  // so the superclass uploads it; an unchanged one is not uploaded again.
+  auto found = this->TransformedInputs.find(0);
+  vtkImageData* copy =
+    found == this->TransformedInputs.end() ? nullptr : vtkImageData::SafeDownCast(found->second);
+  if (!copy)
+  {
+    return;
+  }
+  int cellFlag = 0;
+  vtkDataArray* rendered = vtkAbstractMapper::GetScalars(copy, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* gradient = this->Impl->Gradient.GetArray();
+  bool substituted = false;
+  if (uploaded && gradient && rendered && rendered != gradient)
+  {
+    if (rendered == copy->GetPointData()->GetScalars())
+    {
+      copy->GetPointData()->SetScalars(gradient);
+    }
+    else
+    {
+      copy->GetPointData()->AddArray(gradient);
+    }
+    substituted = true;
+  }
+  else if (!uploaded && rendered && this->GetInput() &&
+    rendered != vtkAbstractMapper::GetScalars(this->GetInput(), this->ScalarMode,
+                  this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag))
+  {
+    this->TransformInput(0); // back to the input's own scalars
+    substituted = true;
+  }
+  // The superclass sizes its per-component lookup tables once per input
+  // structure (it would index past them when the component count changes
+  // in place): make it build them again for the substituted array.
+  auto assembled = this->AssembledInputs.find(0);
+  if (substituted && assembled != this->AssembledInputs.end())
+  {
+    assembled->second.ForceTransferInit();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -645,6 +767,9 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
   os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "GradientMagnitudeSource: " << this->GetGradientMagnitudeSourceAsString()
+     << "\n";
+  os << indent << "NumberOfGradientComputations: " << this->NumberOfGradientComputations << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
   os << indent << "BlockListEntries: " << impl.Blocks.GetNumberOfListEntries() << "\n";
   os << indent << "LastBlockUpdateSeconds: " << this->LastBlockUpdateSeconds << "\n";

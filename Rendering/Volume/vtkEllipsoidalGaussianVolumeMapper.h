@@ -114,6 +114,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkEllipsoidalGaussianTransferFunction;
+class vtkImageData;
 
 class VTKETFRENDERINGVOLUME_EXPORT vtkEllipsoidalGaussianVolumeMapper
   : public vtkOpenGLGPUVolumeRayCastMapper
@@ -224,6 +225,49 @@ public:
   /** Seconds the last block update took (flags, lists and, with lists, the mask texture's upload). */
   vtkGetMacro(LastBlockUpdateSeconds, double);
 
+  enum GradientMagnitudeSources
+  {
+    ON_THE_FLY = 0,
+    UPLOADED = 1
+  };
+
+  /**
+   * Where the gradient-magnitude feature (VALUE_GRADIENT_MAGNITUDE) of a
+   * sample comes from. ON_THE_FLY: the magnitude of the central-difference
+   * gradient of the interpolated value, six more texture fetches a sample.
+   * UPLOADED: the mapper computes |grad| at every voxel with the
+   * histogram's definition (Core/GradientMagnitudeField.h: central
+   * differences in world units, neighbours clamped at the border) and gives
+   * the superclass a private two-component float32 image (value, |grad|), 8
+   * bytes a voxel on the GPU, in place of the input's scalars; a sample
+   * reads both features in one fetch, and the shading normal's gradient is
+   * computed only for the contributions that are shaded. At voxel centres
+   * both definitions are the histogram's |grad|; between them UPLOADED is
+   * the trilinear interpolation of the voxel magnitudes, which is >= the
+   * ON_THE_FLY magnitude (a convex combination of lengths against the length
+   * of the combination). The voxel magnitudes are recomputed (and uploaded)
+   * only when the input or its scalars change, never for an ETF edit (see
+   * GetNumberOfGradientComputations()); a change of the source rebuilds the
+   * shader once and uploads the volume. TWO_FIELDS feature spaces ignore it.
+   * Initial value: ON_THE_FLY; another value is an error and changes nothing.
+   */
+  virtual void SetGradientMagnitudeSource(int source);
+  /** Where the gradient magnitude comes from: ON_THE_FLY or UPLOADED. */
+  vtkGetMacro(GradientMagnitudeSource, int);
+  /** Compute |grad| per sample from six more fetches. */
+  void SetGradientMagnitudeSourceToOnTheFly() { this->SetGradientMagnitudeSource(ON_THE_FLY); }
+  /** Upload the voxel |grad| with the value (one fetch a sample). */
+  void SetGradientMagnitudeSourceToUploaded() { this->SetGradientMagnitudeSource(UPLOADED); }
+  /** "OnTheFly" or "Uploaded". */
+  const char* GetGradientMagnitudeSourceAsString();
+  /** Computations of the voxel gradient magnitudes (UPLOADED), one per input change. For tests. */
+  vtkGetMacro(NumberOfGradientComputations, int);
+  /**
+   * The (value, |grad|) image of the last UPLOADED render (null before one,
+   * or after ON_THE_FLY renders, which release it). For tests.
+   */
+  vtkImageData* GetUploadedGradientImage();
+
   /** The most ETFs drawn (the uniform array's size): 64. */
   static int GetMaximumNumberOfFunctions();
 
@@ -304,6 +348,8 @@ protected:
   int NumberOfBlockUpdates = 0;
   int NumberOfRenders = 0;
   int NumberOfInputScans = 0;
+  int GradientMagnitudeSource = ON_THE_FLY;
+  int NumberOfGradientComputations = 0;
 
 private:
   vtkEllipsoidalGaussianVolumeMapper(const vtkEllipsoidalGaussianVolumeMapper&) = delete;
@@ -314,6 +360,9 @@ private:
   bool UsesBlockLists() const;
   void UploadBlockLists(vtkRenderer* ren);
   void CountUploads();
+  // The superclass's copy of the input renders the (value, |grad|) array
+  // with UPLOADED, the input's scalars otherwise.
+  void SubstituteRenderedScalars(bool uploaded);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -60,6 +60,10 @@ void vtkEllipsoidalGaussianVolumeShader::SetConfiguration(const Configuration& c
   {
     declarations << "#define ETF_TWO_FIELDS\n";
   }
+  else if (c.UploadedGradient)
+  {
+    declarations << "#define ETF_UPLOADED_GRADIENT\n";
+  }
   const bool lists = c.Skipping && c.BlockLists;
   if (c.Skipping)
   {

@@ -46,6 +46,7 @@ public:
   {
     int IntegrationMode = 0; // vtkEllipsoidalGaussianVolumeMapper::IntegrationModes
     bool TwoFields = false;
+    bool UploadedGradient = false; // features = texture components 0, 1 = (value, voxel |grad|)
     int Components[2] = { 0, 1 }; // texture component of each feature axis
     bool Skipping = true;
     bool BlockLists = false; // with Skipping: per-block ETF lists (etf_blockMasks)
@@ -60,6 +61,7 @@ public:
     bool operator==(const Configuration& o) const
     {
       return this->IntegrationMode == o.IntegrationMode && this->TwoFields == o.TwoFields &&
+        this->UploadedGradient == o.UploadedGradient &&
         this->Components[0] == o.Components[0] && this->Components[1] == o.Components[1] &&
         this->Skipping == o.Skipping && this->BlockLists == o.BlockLists && this->Shade == o.Shade && this->Lights == o.Lights &&
         this->MaximumLights == o.MaximumLights && this->MaximumFunctions == o.MaximumFunctions &&

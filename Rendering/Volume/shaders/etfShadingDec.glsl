@@ -2,7 +2,10 @@
 // Prepended by the mapper: ETF_MODE (0 analytic, 1 numerical table, 2 point
 // sampled, 3 adaptive: closed form for segments of whitened length at least
 // ETF_ADAPTIVE_LENGTH, midpoint evaluation below), ETF_TWO_FIELDS (features = two components instead of value and
-// gradient magnitude), ETF_SHADE (gradient shading of the colour: the
+// gradient magnitude), ETF_UPLOADED_GRADIENT (value and gradient magnitude
+// read as components 0 and 1 of the mapper's (value, voxel |grad|) texture:
+// one fetch a sample; the shading gradient is computed only for the
+// contributions shaded), ETF_SHADE (gradient shading of the colour: the
 // functions of etfLighting.glsl), ETF_COMPONENT_0 / ETF_COMPONENT_1 (the
 // texture components of the two axes), ETF_SKIPPING (empty-space skipping over a block
 // grid), ETF_BLOCK_LISTS (with skipping: each block's list of the ETFs that can
@@ -17,6 +20,13 @@ vec3 etf_textureSize;    // texels per axis
 vec3 etf_voxelStep;      // one voxel in texture coordinates
 vec2 etf_previousFeature;
 vec3 etf_previousGradient; // gradient at the previous sample (the shading normal's source)
+#if defined(ETF_UPLOADED_GRADIENT) && defined(ETF_SHADE)
+// The features carry no gradient: the shading normal's gradient is computed
+// from these positions (texture coordinates) when a contribution is shaded.
+#define ETF_DEFERRED_NORMAL
+vec3 etf_samplePosition;
+vec3 etf_previousPosition;
+#endif
 #ifdef ETF_SHADE
 // What is left of the ray's share of contributions composited unshaded.
 #define ETF_UNSHADED_BUDGET (1.0 / 512.0)
@@ -105,14 +115,17 @@ vec3 etf_gradient(vec3 p)
 // Feature vector at p (texture coordinates): (value, |gradient|) with the
 // gradient of etf_gradient(); or (component ETF_COMPONENT_0, component
 // ETF_COMPONENT_1) in two-field mode, with no gradient fetch unless shaded
-// (ETF_SHADE: the gradient of ETF_COMPONENT_0, six more fetches). gradient
+// (ETF_SHADE: the gradient of ETF_COMPONENT_0, six more fetches), or
+// (value, uploaded |grad|) with ETF_UPLOADED_GRADIENT (no gradient). gradient
 // receives the gradient (zero in two-field mode without shading): the
 // shading normal comes from it, at no extra fetch in value/gradient mode.
 vec2 etf_features(vec3 p, out vec3 gradient)
 {
-#ifdef ETF_TWO_FIELDS
+#if defined(ETF_TWO_FIELDS) || defined(ETF_UPLOADED_GRADIENT)
+  // ETF_UPLOADED_GRADIENT: components 0 and 1 (ETF_COMPONENT_0, _1) are the
+  // value and the trilinear interpolation of the voxel gradient magnitudes.
   vec4 t = texture3D(in_volume[0], p);
-#ifdef ETF_SHADE
+#if defined(ETF_SHADE) && !defined(ETF_UPLOADED_GRADIENT)
   gradient = etf_gradient(p);
 #else
   gradient = vec3(0.0);
@@ -232,6 +245,15 @@ void etf_composite(float opticalDepth, vec3 weightedColor, vec3 gradient)
   float etf_toShade = etf_unshaded ? 0.0 : 1.0;
   while (etf_toShade > 0.0)
   {
+#ifdef ETF_DEFERRED_NORMAL
+    // Uploaded |grad|: the gradient for the normal only here, for the
+    // contributions shaded (the segment's two ends, as ON_THE_FLY averages them).
+#if ETF_MODE == 2
+    gradient = etf_gradient(etf_samplePosition);
+#else
+    gradient = 0.5 * (etf_gradient(etf_previousPosition) + etf_gradient(etf_samplePosition));
+#endif
+#endif
     color = etf_shade(color, gradient);
     etf_toShade = 0.0;
   }

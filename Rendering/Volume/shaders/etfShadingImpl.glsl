@@ -5,6 +5,9 @@
     if (!g_skip)
     {
       vec3 etf_sampleGradient;
+#ifdef ETF_DEFERRED_NORMAL
+      etf_samplePosition = g_dataPos;
+#endif
       vec2 etf_feature = etf_features(g_dataPos, etf_sampleGradient);
       bool etf_valid = etf_isFinite(etf_feature);
 #ifdef ETF_BLOCK_LISTS
@@ -29,6 +32,9 @@
       }
       etf_previousFeature = etf_feature;
       etf_previousGradient = etf_sampleGradient;
+#ifdef ETF_DEFERRED_NORMAL
+      etf_previousPosition = g_dataPos;
+#endif
       etf_hasPrevious = etf_valid;
 #endif
 #ifdef ETF_SKIPPING

@@ -8,6 +8,9 @@
   // (as point sampling's D-weighted samples do) instead of losing one step.
   etf_previousFeature = etf_features(
     clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]), etf_previousGradient);
+#ifdef ETF_DEFERRED_NORMAL
+  etf_previousPosition = clamp(g_dataPos - g_rayJitter, in_texMin[0], in_texMax[0]);
+#endif
   etf_hasPrevious = etf_isFinite(etf_previousFeature);
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;

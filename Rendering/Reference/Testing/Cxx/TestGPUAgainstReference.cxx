@@ -234,5 +234,37 @@ int main(int argc, char* argv[])
       e.Maximum, b.Maximum);
     ETF_CHECK(e.Valid && e.Rmse <= b.Rmse && e.Maximum <= b.Maximum);
   }
+
+  // 3. GradientMagnitudeSource UPLOADED (trilinear voxel |grad|) against the
+  // reference of the same definition, with the same bounds; the two
+  // definitions' references differ by about the GPU's error (measured RMSE
+  // 0.0021, max 0.018), and each image must be closer to its own
+  // definition's reference than to the other's.
+  vtkNew<vtkImageData> onTheFlyReference;
+  onTheFlyReference->DeepCopy(reference->GetOutput());
+  reference->SetGradientMagnitudeDefinition(
+    vtkEllipsoidalGaussianReferenceRenderer::INTERPOLATED_VOXEL_MAGNITUDE);
+  reference->Render();
+  vtkNew<vtkFloatArray> uploadedReference;
+  uploadedReference->DeepCopy(reference->GetOutput()->GetPointData()->GetScalars());
+  const etf_test::ImageDifference between =
+    CompareWithReference(uploadedReference, onTheFlyReference);
+  std::printf("reference, voxel |grad| vs |grad| of the interpolation: RMSE %.5f max %.5f\n",
+    between.Rmse, between.Maximum);
+  ETF_CHECK(between.Valid && between.Rmse > 0.0015);
+  mapper->SetGradientMagnitudeSourceToUploaded();
+  for (const Bound& b : bounds)
+  {
+    mapper->SetIntegrationMode(b.Mode);
+    window->Render();
+    vtkSmartPointer<vtkFloatArray> gpu = ReadWindow(window);
+    const etf_test::ImageDifference e = CompareWithReference(gpu, reference->GetOutput());
+    const etf_test::ImageDifference other = CompareWithReference(gpu, onTheFlyReference);
+    std::printf("uploaded %-14s RMSE %.5f (bound %.4f)  max %.5f (bound %.3f); against the "
+                "other definition RMSE %.5f max %.5f\n",
+      b.Name, e.Rmse, b.Rmse, e.Maximum, b.Maximum, other.Rmse, other.Maximum);
+    ETF_CHECK(e.Valid && e.Rmse <= b.Rmse && e.Maximum <= b.Maximum);
+    ETF_CHECK(other.Valid && other.Rmse > e.Rmse);
+  }
   return ETF_TEST_RESULT();
 }

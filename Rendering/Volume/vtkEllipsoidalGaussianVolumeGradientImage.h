@@ -1,0 +1,74 @@
+/**
+ * @class   vtkEllipsoidalGaussianVolumeGradientImage
+ * @brief   the (value, voxel gradient magnitude) image the ETF mapper uploads
+ *
+ * Private helper of vtkEllipsoidalGaussianVolumeMapper (not wrapped), for
+ * GradientMagnitudeSource UPLOADED. From the rendered scalars' component c it
+ * builds a two-component float32 point array (value, |grad|) on the input's
+ * geometry (8 bytes per voxel on the GPU), |grad| computed per voxel with
+ * the histogram's definition, the same code: etf::ComputeGradientMagnitudes of
+ * Core/GradientMagnitudeField.h (central differences in world units of the
+ * spacing, neighbours clamped at the border, NaN where the value or a
+ * neighbour is not finite), threaded with vtkSMPTools. The superclass
+ * uploads it in place of the input's scalars and the shader reads the
+ * features as two components (one fetch a sample), so at voxel centres the
+ * shader's |grad| is the histogram's (rounded to float); between voxel
+ * centres it is the trilinear interpolation of the voxel magnitudes, which
+ * is >= the magnitude of the interpolated gradient that ON_THE_FLY computes
+ * (the interpolated gradient is the same convex combination of the voxel
+ * gradients, and |sum w_i g_i| <= sum w_i |g_i|).
+ *
+ * Update() recomputes only when the input, its scalars or the component
+ * change (MTime and pointer), never for an ETF edit or a new frame.
+ */
+#ifndef vtkEllipsoidalGaussianVolumeGradientImage_h
+#define vtkEllipsoidalGaussianVolumeGradientImage_h
+
+#include "vtkFloatArray.h"   // For the array (a vtkSmartPointer member)
+#include "vtkImageData.h"    // For the image
+#include "vtkSmartPointer.h" // For the image
+#include "vtkType.h"         // For vtkMTimeType
+
+#include <string> // For the error
+
+class vtkDataArray;
+
+class vtkEllipsoidalGaussianVolumeGradientImage
+{
+public:
+  vtkEllipsoidalGaussianVolumeGradientImage();
+  ~vtkEllipsoidalGaussianVolumeGradientImage();
+
+  /**
+   * Rebuild if the input, its scalars or the component changed; true when
+   * rebuilt. When the image cannot be built (out of memory) error says why
+   * and GetArray() is null.
+   */
+  bool Update(vtkImageData* input, vtkDataArray* scalars, int component, std::string& error);
+
+  /** The (value, |grad|) array, named as the scalars (null before an Update). */
+  vtkFloatArray* GetArray() const { return this->Array; }
+  /** The array on the input's geometry (dimensions, origin, spacing, direction). */
+  vtkImageData* GetImage() const { return this->Image; }
+  /** Recomputations so far (a cost counter for tests). */
+  int GetNumberOfComputations() const { return this->Computations; }
+  /** Non-finite values of the component read at the last computation. */
+  vtkIdType GetNumberOfNonFiniteValues() const { return this->NonFiniteValues; }
+  /** Seconds the last computation took. */
+  double GetLastComputeSeconds() const { return this->LastComputeSeconds; }
+  /** Drop the image (its memory) until the next Update. */
+  void Release();
+
+private:
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkFloatArray> Array;
+  vtkDataArray* BuiltScalars = nullptr;
+  vtkMTimeType BuiltScalarsMTime = 0;
+  vtkMTimeType BuiltInputMTime = 0;
+  int BuiltComponent = -1;
+  int Computations = 0;
+  vtkIdType NonFiniteValues = 0;
+  double LastComputeSeconds = 0.0;
+};
+
+#endif
