@@ -13,11 +13,13 @@
 // Engine and tooth), the frame right after an ETF edit vs an ordinary frame,
 // and gradient shading (volume property ShadeOn) vs ShadeOff on the shrunk
 // and the full-resolution Engine (the fitted engine_etfs.json set; issue 7's
-// target: at most 1.3x).
+// target: at most 1.3x), and the gradient magnitude computed per sample
+// (ON_THE_FLY) vs uploaded per voxel (UPLOADED) in every mode against TF_2D,
+// with each source's error against the reference of its own definition.
 //
 //   BenchmarkRendering -D <Data dir> [-o <output dir>] [-s <image size>] [-v <views>] [--quick]
 //                      [--8bit] [--skipping-only] [--skipping-default-only]
-//                      [--block-lists-only]
+//                      [--block-lists-only] [--gradient-source-only]
 //                      [--function-count-only] [--many-functions-only] [--shading-only]
 //                      [--error-only] [--sharp-only] [--modes-only]
 //
@@ -25,7 +27,8 @@
 // rendering_adaptive_threshold.csv, rendering_modes.csv, rendering_convergence.csv,
 // rendering_k.csv, rendering_many_functions.csv, rendering_skipping.csv,
 // rendering_skipping_default.csv, rendering_edit.csv, rendering_shading.csv,
-// rendering_block_lists.csv (and
+// rendering_block_lists.csv, rendering_gradient_source.csv,
+// rendering_gradient_source_error.csv (and
 // one PNG per method and scene at 0.5 voxel) into the output directory;
 // Benchmarks/plot_rendering.py draws the error-vs-time PNGs and the
 // equal-RMSE speed-ups.
@@ -106,6 +109,7 @@ struct Options
   bool ErrorOnly = false;         // only the smooth error-vs-time rows
   bool SkippingDefaultOnly = false; // only skipping on the default suggestions (full data)
   bool BlockListsOnly = false;      // only per-block ETF lists on/off (full data)
+  bool GradientSourcesOnly = false; // only ON_THE_FLY vs UPLOADED |grad| (full data)
   bool Float = true;              // read images back from a float framebuffer
 };
 
@@ -697,6 +701,142 @@ void FrameTimesPerMethod(Bench& bench, const Dataset& d, int imageSize, std::ofs
   bench.Window->SetSize(bench.Opt.ImageSize, bench.Opt.ImageSize);
 }
 
+// GradientMagnitudeSource (issue 9, item 2): ON_THE_FLY (six more fetches a
+// sample) against UPLOADED (the voxel |grad| uploaded with the value) for
+// every mode, and VTK's TF_2D, on the full-resolution data with the default
+// suggestions. Error first, at the bench's image size (256) with float
+// read-back, each source against the reference of its own definition (and
+// the other's), view 0; then frame times at 512 x 512 into the window's own
+// framebuffer, two rounds that alternate all nine methods, median over the
+// orbit per round, the median of the rounds.
+void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::ofstream& errorCsv,
+  std::ofstream& timeCsv)
+{
+  const int methods[] = { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC,
+    vtkEllipsoidalGaussianVolumeMapper::NUMERICAL, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED,
+    vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE };
+  const int sources[] = { vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY,
+    vtkEllipsoidalGaussianVolumeMapper::UPLOADED };
+  const char* sourceNames[] = { "OnTheFly", "Uploaded" };
+  const std::vector<double> distances = { 0.5, 1.0 };
+  for (const Dataset& d : datasets)
+  {
+    bench.Use(d);
+    bench.View(0);
+    bench.Window->Render();
+    // One-voxel intervals with relative refinement 1e-4, as the accuracy test
+    // (RMSE 1e-6 from the strict reference there).
+    bench.Reference->SetRelativeTolerance(1e-4);
+    vtkSmartPointer<vtkImageData> references[2];
+    for (int definition = 0; definition < 2; ++definition)
+    {
+      bench.Reference->SetGradientMagnitudeDefinition(definition);
+      const double start = Now();
+      references[definition] = bench.ReferenceImage(d.Functions, 1.0, 1e-6);
+      std::printf("%s: reference (%s) %.1f s\n", d.Name.c_str(), sourceNames[definition],
+        Now() - start);
+    }
+    bench.Reference->SetGradientMagnitudeDefinition(0);
+    bench.Reference->SetRelativeTolerance(0.0);
+    const Errors between = Compare(references[0], references[1]);
+    std::printf("%s: the two definitions' references differ by RMSE %.5f, max %.5f\n",
+      d.Name.c_str(), between.Rmse, between.Maximum);
+    std::printf("  %-13s %-9s %-5s %-9s %-9s %-9s\n", "method", "source", "dist", "RMSE", "max",
+      "RMSE(other)");
+    for (double distance : distances)
+    {
+      for (int method = 0; method <= TF2DMethod; ++method)
+      {
+        for (int source : sources)
+        {
+          if (method == TF2DMethod && source != sources[0])
+          {
+            continue;
+          }
+          bench.Mapper->SetGradientMagnitudeSource(source);
+          UseMethod(bench, d, method, distance, 256);
+          bench.View(0);
+          bench.Window->Render();
+          vtkSmartPointer<vtkFloatArray> pixels = bench.Pixels();
+          const Errors own = Compare(pixels, references[source]);
+          const Errors other = Compare(pixels, references[1 - source]);
+          const char* sourceName = method == TF2DMethod ? "-" : sourceNames[source];
+          std::printf("  %-13s %-9s %-5.3g %-9.5f %-9.5f %-9.5f\n", MethodName(method), sourceName,
+            distance, own.Rmse, own.Maximum, other.Rmse);
+          errorCsv << d.Name << "," << MethodName(method) << "," << sourceName << "," << distance
+                   << "," << own.Rmse << "," << own.Maximum << "," << other.Rmse << ","
+                   << other.Maximum << "\n";
+          errorCsv.flush();
+        }
+      }
+    }
+    bench.ShowStock(false);
+  }
+
+  const int imageSize = 512, rounds = 2;
+  const bool floatReadback = bench.FloatReadback;
+  bench.UseFloatFramebuffer(false);
+  bench.Window->SetSize(imageSize, imageSize);
+  for (const Dataset& d : datasets)
+  {
+    bench.Use(d);
+    std::printf("\n%s, %d x %d: frame time per method and gradient source (%d alternating "
+                "rounds, median over %d views)\n",
+      d.Name.c_str(), imageSize, imageSize, rounds, bench.Opt.Views);
+    std::printf("  %-13s %-9s %-6s %-9s %-9s %-9s %-9s\n", "method", "source", "dist", "wall s",
+      "CPU s", "vs TF_2D", "vs OnTheFly");
+    for (double distance : distances)
+    {
+      // Index 2 method + source; TF_2D at 2 * TF2DMethod.
+      std::vector<std::vector<double>> walls(2 * TF2DMethod + 1), cpus(2 * TF2DMethod + 1);
+      for (int r = 0; r < rounds; ++r)
+      {
+        for (int method = 0; method <= TF2DMethod; ++method)
+        {
+          for (int source : sources)
+          {
+            if (method == TF2DMethod && source != sources[0])
+            {
+              continue;
+            }
+            bench.Mapper->SetGradientMagnitudeSource(source);
+            UseMethod(bench, d, method, distance, 256);
+            double wall = 0.0, cpu = 0.0;
+            MedianOrbitTimes(bench, wall, cpu);
+            walls[2 * method + source].push_back(wall);
+            cpus[2 * method + source].push_back(cpu);
+          }
+        }
+      }
+      const double tf2d = Median(walls[2 * TF2DMethod]);
+      for (int method = 0; method <= TF2DMethod; ++method)
+      {
+        for (int source : sources)
+        {
+          if (method == TF2DMethod && source != sources[0])
+          {
+            continue;
+          }
+          const double wall = Median(walls[2 * method + source]);
+          const double cpu = Median(cpus[2 * method + source]);
+          const double onTheFly = Median(walls[2 * method]);
+          const char* sourceName = method == TF2DMethod ? "-" : sourceNames[source];
+          std::printf("  %-13s %-9s %-6.3g %-9.4f %-9.4f %-9.3f %-9.3f\n", MethodName(method),
+            sourceName, distance, wall, cpu, wall / tf2d, wall / onTheFly);
+          timeCsv << d.Name << "," << imageSize << "," << MethodName(method) << "," << sourceName
+                  << "," << distance << "," << wall << "," << cpu << "," << wall / tf2d << ","
+                  << wall / onTheFly << "\n";
+          timeCsv.flush();
+        }
+      }
+    }
+  }
+  bench.Mapper->SetGradientMagnitudeSource(vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY);
+  bench.ShowStock(false);
+  bench.Window->SetSize(bench.Opt.ImageSize, bench.Opt.ImageSize);
+  bench.UseFloatFramebuffer(floatReadback);
+}
+
 double MedianOrbit(Bench& bench)
 {
   bench.View(0);
@@ -1195,6 +1335,10 @@ int main(int argc, char* argv[])
     {
       options.BlockListsOnly = true;
     }
+    else if (arg == "--gradient-source-only")
+    {
+      options.GradientSourcesOnly = true;
+    }
     else if (arg == "--error-only")
     {
       options.ErrorOnly = true;
@@ -1331,6 +1475,29 @@ int main(int argc, char* argv[])
     FrameTimesPerMethod(bench, engineFull, 512, modes);
     bench.UseFloatFramebuffer(options.Float);
   };
+  auto gradientSourceRows = [&]() {
+    // Full resolution (Engine 256 x 256 x 128, tooth), default suggestions.
+    std::vector<Dataset> full;
+    for (const char* name : { "engine", "tooth" })
+    {
+      Dataset d{ std::string(name) + "-full-default",
+        Load(options.DataDirectory + "/" + name + "_ct.nhdr", 1), nullptr, 1.0 };
+      d.Functions = DefaultSuggestions(d.Image);
+      full.push_back(d);
+    }
+    std::ofstream errors(out + "rendering_gradient_source_error.csv");
+    errors << "dataset,method,gradient_source,sample_distance_voxels,rmse,max_error,"
+              "rmse_vs_other_definition,max_vs_other_definition\n";
+    std::ofstream times(out + "rendering_gradient_source.csv");
+    times << "dataset,image_size,method,gradient_source,sample_distance_voxels,wall_s,cpu_s,"
+             "wall_vs_tf2d,wall_vs_on_the_fly\n";
+    GradientSources(bench, full, errors, times);
+  };
+  if (options.GradientSourcesOnly)
+  {
+    gradientSourceRows();
+    return 0;
+  }
   auto smoothErrorRows = [&]() {
     std::ofstream errors(out + "rendering_error_time.csv");
     errors << errorHeader;
@@ -1393,5 +1560,6 @@ int main(int argc, char* argv[])
   std::ofstream lists(out + "rendering_block_lists.csv");
   lists << listsHeader;
   BlockListRows(bench, lists);
+  gradientSourceRows();
   return 0;
 }

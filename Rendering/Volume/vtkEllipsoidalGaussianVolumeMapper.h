@@ -12,7 +12,8 @@
  * Feature space. The features are those of the ETF set's vtkETFFeatureSpace
  * (there is no feature mode on the mapper): VALUE_GRADIENT_MAGNITUDE reads one
  * component of the rendered scalars and its gradient magnitude in world
- * units; TWO_FIELDS reads two components of the rendered scalars (the array
+ * units, computed per sample or uploaded per voxel (SetGradientMagnitudeSource);
+ * TWO_FIELDS reads two components of the rendered scalars (the array
  * the superclass uploads, see SetScalarMode / SelectScalarArray). A feature
  * space the input cannot supply (an array it does not have or that is not the
  * rendered one, two different arrays, a missing component, the magnitude
@@ -82,7 +83,9 @@
  * image's direction matrix), averaged over the segment's two ends; it points
  * from high to low values and, with the renderer's TwoSidedLighting (on by
  * default), is turned towards the viewer. VALUE_GRADIENT_MAGNITUDE shading needs
- * no extra texture fetch; TWO_FIELDS computes the gradient of its first field's
+ * no extra texture fetch with ON_THE_FLY; with UPLOADED the gradient is
+ * computed only for the contributions that are shaded (twelve fetches for a
+ * segment, six for a point sample); TWO_FIELDS computes the gradient of its first field's
  * component for shading (six more fetches per sample). Homogeneous regions:
  * where |g| is below 1% of (finite range of that component / mean spacing)
  * the colour is unshaded (a zero or non-finite gradient forms no normal: no
@@ -249,7 +252,11 @@ public:
    * only when the input or its scalars change, never for an ETF edit (see
    * GetNumberOfGradientComputations()); a change of the source rebuilds the
    * shader once and uploads the volume. TWO_FIELDS feature spaces ignore it.
-   * Initial value: ON_THE_FLY; another value is an error and changes nothing.
+   * Initial value: ON_THE_FLY (UPLOADED renders in 0.44-0.89x the time on
+   * the full Engine and tooth at an equal or lower error against its own
+   * reference in 15 of 16 measured cases, but as the default it moves the
+   * tooth baselines by 2.8 grey levels: Documentation/renderer.md); another
+   * value is an error and changes nothing.
    */
   virtual void SetGradientMagnitudeSource(int source);
   /** Where the gradient magnitude comes from: ON_THE_FLY or UPLOADED. */

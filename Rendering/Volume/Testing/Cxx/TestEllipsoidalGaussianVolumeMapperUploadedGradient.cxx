@@ -140,7 +140,11 @@ void TestCostsAndImages()
   auto image = etf_test::MakeVolume(&etf_test::TwoSpheres);
   Scene scene(image, 0.5);
   scene.AddSphereFunctions();
+  ETF_CHECK(scene.Mapper->GetGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY); // the initial value
+  scene.Mapper->SetGradientMagnitudeSourceToOnTheFly();
   const std::vector<float> onTheFly = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == 0);
   const int uploadsBefore = scene.Mapper->GetNumberOfVolumeUploads();
   scene.Mapper->SetGradientMagnitudeSourceToUploaded();
   const std::vector<float> uploaded = scene.Render();
@@ -191,6 +195,7 @@ void TestCostsAndImages()
   const std::vector<float> back = scene.Render();
   ETF_CHECK(scene.Mapper->GetUploadedGradientImage() == nullptr);
   Scene fresh(image, 0.5);
+  fresh.Mapper->SetGradientMagnitudeSourceToOnTheFly();
   fresh.AddSphereFunctions();
   fresh.Functions->SetPeakOpacity(0, 0.6);
   fresh.Functions->SetCenter(1, 110.0, 5.0);
