@@ -21,6 +21,9 @@
       etf_logSegmentLength = log(max(etf_segmentLength, 1e-30));
       vec3 etf_exitGradient;
       vec2 etf_exitFeature = etf_features(etf_exit, etf_exitGradient);
+#ifdef ETF_DEFERRED_NORMAL
+      etf_samplePosition = etf_exit; // the tail's far end for the deferred normal
+#endif
 #if ETF_MODE == 2
       // Right-endpoint rule, as for every other sample: the tail's weight at
       // its far end.
