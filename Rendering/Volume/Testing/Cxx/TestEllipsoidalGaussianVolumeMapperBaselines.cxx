@@ -11,6 +11,7 @@
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 #include "etfImageComparison.h"
+#include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -114,27 +115,13 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
     return;
   }
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(Size, Size);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  etf_test::ObliqueView view(Size, 1.0);
+  vtkRenderWindow* window = view.Window;
+  vtkEllipsoidalGaussianVolumeMapper* mapper = view.Mapper;
+  vtkVolumeProperty* property = view.Property;
   mapper->SetInputConnection(reader->GetOutputPort());
   mapper->SetTransferFunction(functions);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(1.0);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetInterpolationTypeToLinear();
-  property->SetScalarOpacityUnitDistance(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  renderer->AddVolume(volume);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30.0);
-  renderer->GetActiveCamera()->Elevation(20.0);
-  renderer->ResetCameraClippingRange();
+  view.Frame();
 
   vtkSmartPointer<vtkImageData> analyticImage;
   const char* modes[3] = { "analytic", "numerical", "pointsampled" };

@@ -18,10 +18,9 @@
 //   at 256 x 256 (leaps and lists charge one per-ray budget), and the lists
 //   drop entries (fewer than the blocks with a non-empty list x ETFs).
 #include "etfMapperTestScene.h"
+#include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
 
-#include "vtkGMMHistogramFilter.h"
-#include "vtkNrrdReader.h"
 #include "vtkPointData.h"
 
 #include <cstdio>
@@ -191,21 +190,14 @@ void RampEdit()
 // The full Engine: lists on against skipping off, one oblique view.
 void EngineScene(const std::string& dataDir)
 {
-  vtkNew<vtkNrrdReader> reader;
-  reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (image->GetNumberOfPoints() == 0)
+  etf_test::EngineWithSuggestions engine;
+  if (!engine.Load(dataDir))
   {
-    std::printf("engine_ct.nhdr not readable in %s\n", dataDir.c_str());
     ETF_CHECK(false);
     return;
   }
-  vtkNew<vtkGMMHistogramFilter> fit;
-  fit->SetInputData(image);
-  fit->Update();
-  vtkNew<vtkEllipsoidalGaussianTransferFunction> suggested;
-  suggested->DeepCopy(fit->GetTransferFunction());
+  vtkEllipsoidalGaussianTransferFunction* suggested = engine.Suggested;
+  vtkImageData* image = engine.Image;
 
   // The narrow set: the suggestions with the first visible one given a
   // 1-bin standard deviation along the value axis and peak opacity 0.95.
@@ -213,49 +205,16 @@ void EngineScene(const std::string& dataDir)
   narrow->DeepCopy(suggested);
   double range[2];
   image->GetScalarRange(range);
-  for (int j = 0; j < narrow->GetNumberOfFunctions(); ++j)
-  {
-    if (narrow->GetVisibility(j))
-    {
-      double cov[3];
-      narrow->GetCovariance(j, cov);
-      const double bin = (range[1] - range[0]) / 256.0;
-      const double sharp[3] = { bin * bin, 0.0, cov[2] };
-      narrow->SetCovariance(j, sharp);
-      narrow->SetPeakOpacity(j, 0.95);
-      break;
-    }
-  }
+  ETF_CHECK(etf_test::NarrowFirstVisible(narrow, range, false));
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(256, 256);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
+  etf_test::ObliqueView view(256, 0.5);
+  vtkEllipsoidalGaussianVolumeMapper* mapper = view.Mapper;
   mapper->SetInputData(image);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetInterpolationTypeToLinear();
-  property->SetScalarOpacityUnitDistance(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  renderer->AddVolume(volume);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30.0);
-  renderer->GetActiveCamera()->Elevation(20.0);
-  renderer->ResetCameraClippingRange();
-  auto grab = [&]() {
-    window->Render();
-    vtkNew<vtkFloatArray> pixels;
-    window->GetRGBAPixelData(0, 0, 255, 255, 0, pixels);
-    return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * 256 * 256);
-  };
-  for (vtkEllipsoidalGaussianTransferFunction* set : { suggested.Get(), narrow.Get() })
+  view.Frame();
+  auto grab = [&]() { return view.Grab(); };
+  for (vtkEllipsoidalGaussianTransferFunction* set : { suggested, narrow.Get() })
   {
-    const char* name = set == suggested.Get() ? "default suggestions" : "narrow ETF";
+    const char* name = set == suggested ? "default suggestions" : "narrow ETF";
     mapper->SetTransferFunction(set);
     mapper->EmptySpaceSkippingOff();
     mapper->BlockFunctionListsOff();
@@ -265,7 +224,7 @@ void EngineScene(const std::string& dataDir)
     mapper->BlockFunctionListsOn();
     const std::vector<float> listed = grab();
     std::printf("Engine, %s: skipping without lists vs skipping off max %.5f\n",
-      set == suggested.Get() ? "default suggestions" : "narrow ETF",
+      set == suggested ? "default suggestions" : "narrow ETF",
       etf_test::MaxDifference(skipped, exact));
     double squares = 0.0;
     for (size_t i = 0; i < exact.size(); ++i)
@@ -318,7 +277,6 @@ void EngineScene(const std::string& dataDir)
     // within the bound of the one without any skipping.
     ETF_CHECK(fromExact <= Tolerance);
   }
-  window->RemoveRenderer(renderer);
 }
 
 std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)

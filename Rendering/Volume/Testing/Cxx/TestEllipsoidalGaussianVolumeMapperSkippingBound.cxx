@@ -13,16 +13,15 @@
 //   differs, within the bound).
 // Both with ANALYTIC and POINT_SAMPLED (their leaps remove different samples).
 #include "etfMapperTestScene.h"
+#include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
 
 #include "vtkCamera.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 #include "vtkFloatArray.h"
-#include "vtkGMMHistogramFilter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -99,78 +98,31 @@ std::string Argument(int argc, char* argv[], const char* flag, const char* fallb
 int main(int argc, char* argv[])
 {
   const std::string dataDir = Argument(argc, argv, "-D", "Data");
-  vtkNew<vtkNrrdReader> reader;
-  reader->SetFileName((dataDir + "/engine_ct.nhdr").c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (image->GetNumberOfPoints() == 0)
+  etf_test::EngineWithSuggestions engine;
+  if (!engine.Load(dataDir))
   {
-    std::printf("engine_ct.nhdr not readable in %s\n", dataDir.c_str());
     return 1;
   }
-  vtkNew<vtkGMMHistogramFilter> fit;
-  fit->SetInputData(image);
-  fit->Update();
-  vtkNew<vtkEllipsoidalGaussianTransferFunction> suggested;
-  suggested->DeepCopy(fit->GetTransferFunction());
+  vtkEllipsoidalGaussianTransferFunction* suggested = engine.Suggested;
 
   // Only the first visible suggestion, narrowed to one histogram bin along
   // the value axis.
   vtkNew<vtkEllipsoidalGaussianTransferFunction> narrow;
   narrow->DeepCopy(suggested);
   double range[2];
-  image->GetScalarRange(range);
-  bool first = true;
-  for (int j = 0; j < narrow->GetNumberOfFunctions(); ++j)
-  {
-    if (narrow->GetVisibility(j) && first)
-    {
-      double cov[3];
-      narrow->GetCovariance(j, cov);
-      const double bin = (range[1] - range[0]) / 256.0;
-      const double sharp[3] = { bin * bin, 0.0, cov[2] };
-      narrow->SetCovariance(j, sharp);
-      narrow->SetPeakOpacity(j, 0.95);
-      first = false;
-    }
-    else
-    {
-      narrow->SetVisibility(j, false);
-    }
-  }
-  ETF_CHECK(!first);
+  engine.Image->GetScalarRange(range);
+  ETF_CHECK(etf_test::NarrowFirstVisible(narrow, range, true));
 
-  const int size = 256;
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(size, size);
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
-  mapper->SetInputData(image);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetInterpolationTypeToLinear();
-  property->SetScalarOpacityUnitDistance(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  renderer->AddVolume(volume);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30.0);
-  renderer->GetActiveCamera()->Elevation(20.0);
-  renderer->ResetCameraClippingRange();
+  etf_test::ObliqueView view(256, 0.5);
+  view.Mapper->SetInputData(engine.Image);
+  view.Frame();
+  vtkRenderWindow* window = view.Window;
+  vtkEllipsoidalGaussianVolumeMapper* mapper = view.Mapper;
   mapper->SetTransferFunction(narrow);
   vtkSmartPointer<vtkTextureObject> floatColor = UseFloatFramebuffer(window);
   ETF_CHECK(floatColor != nullptr);
-  auto grab = [&]() {
-    window->Render();
-    vtkNew<vtkFloatArray> pixels;
-    window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, pixels);
-    return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * size * size);
-  };
-  for (vtkEllipsoidalGaussianTransferFunction* set : { narrow.Get(), suggested.Get() })
+  auto grab = [&]() { return view.Grab(); };
+  for (vtkEllipsoidalGaussianTransferFunction* set : { narrow.Get(), suggested })
   {
     const char* name = set == narrow.Get() ? "one narrow ETF" : "default suggestions";
     mapper->SetTransferFunction(set);
@@ -194,13 +146,13 @@ int main(int argc, char* argv[])
       ETF_CHECK(etf_test::MaxAlpha(exact) > 0.05); // something is drawn
       ETF_CHECK(HasFloatValues(exact));             // the read-back is not 8-bit
       ETF_CHECK(active < total); // something can be skipped
-      if (set == suggested.Get())
+      if (set == suggested)
       {
         ETF_CHECK(difference > 0.0); // and the leaps removed something (within the bound)
       }
     }
   }
-  window->RemoveRenderer(renderer);
+  window->RemoveRenderer(view.Renderer);
   floatColor->ReleaseGraphicsResources(window);
   return ETF_TEST_RESULT();
 }
