@@ -146,8 +146,10 @@ void TestCostsAndImages()
   const std::vector<float> onTheFly = scene.Render();
   ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == 0);
   const int uploadsBefore = scene.Mapper->GetNumberOfVolumeUploads();
+  const int buildsBefore = scene.Mapper->GetNumberOfShaderBuilds();
   scene.Mapper->SetGradientMagnitudeSourceToUploaded();
   const std::vector<float> uploaded = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == buildsBefore + 1); // the switch: one build
   ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == 1);
   ETF_CHECK(scene.Mapper->GetNumberOfVolumeUploads() == uploadsBefore + 1);
   const double difference = etf_test::MaxDifference(onTheFly, uploaded);
