@@ -20,13 +20,22 @@
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="IntegrationMode" label="Integration Mode"
-                         command="SetIntegrationMode" number_of_elements="1" default_values="0">
+                         command="SetIntegrationMode" number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Analytic"/>
           <Entry value="1" text="Numerical"/>
           <Entry value="2" text="Point Sampled"/>
+          <Entry value="3" text="Adaptive"/>
         </EnumerationDomain>
-        <Documentation>Analytic: exact segment integral (erf); Numerical: tabulated erf; Point Sampled: the ETF sum at each sample.</Documentation>
+        <Documentation>Analytic: exact segment integral (erf); Numerical: tabulated erf; Point Sampled: the ETF sum at each sample; Adaptive (the mapper's default): the erf closed form only where an ETF is narrow against the feature change across a step, one midpoint evaluation elsewhere.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GradientMagnitudeSource" label="Gradient Magnitude"
+                         command="SetGradientMagnitudeSource" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Computed Per Sample"/>
+          <Entry value="1" text="Uploaded Per Voxel"/>
+        </EnumerationDomain>
+        <Documentation>Computed Per Sample: six more texture fetches a sample (the magnitude of the interpolated gradient). Uploaded Per Voxel: the histogram's voxel gradient magnitude uploaded beside the value (one fetch a sample, faster, 8 bytes a voxel on the GPU).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ETFSampleDistance" label="Sample Distance"
                             command="SetSampleDistance" number_of_elements="1" default_values="0">
@@ -56,6 +65,7 @@
           <PropertyGroup label="Ellipsoidal Gaussian Volume">
             <Property name="ETFSet"/>
             <Property name="IntegrationMode"/>
+            <Property name="GradientMagnitudeSource"/>
             <Property name="ETFSampleDistance"/>
             <Property name="EmptySpaceSkipping"/>
           </PropertyGroup>

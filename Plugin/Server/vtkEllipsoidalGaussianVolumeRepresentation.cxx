@@ -135,6 +135,12 @@ void vtkEllipsoidalGaussianVolumeRepresentation::SetIntegrationMode(int mode)
   this->MarkModified();
 }
 
+void vtkEllipsoidalGaussianVolumeRepresentation::SetGradientMagnitudeSource(int source)
+{
+  this->GetEllipsoidalGaussianMapper()->SetGradientMagnitudeSource(source);
+  this->MarkModified();
+}
+
 void vtkEllipsoidalGaussianVolumeRepresentation::SetEmptySpaceSkipping(bool skipping)
 {
   this->GetEllipsoidalGaussianMapper()->SetEmptySpaceSkipping(skipping);

@@ -53,8 +53,13 @@ public:
   /** The mapper (for tests and for its counters). */
   vtkEllipsoidalGaussianVolumeMapper* GetEllipsoidalGaussianMapper();
 
-  /** vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode (ANALYTIC 0, NUMERICAL 1, POINT_SAMPLED 2). */
+  /**
+   * vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode (ANALYTIC 0,
+   * NUMERICAL 1, POINT_SAMPLED 2, ADAPTIVE 3: the mapper's and the XML's default).
+   */
   void SetIntegrationMode(int mode);
+  /** vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource (ON_THE_FLY 0, UPLOADED 1). */
+  void SetGradientMagnitudeSource(int source);
   /** vtkEllipsoidalGaussianVolumeMapper::SetEmptySpaceSkipping. */
   void SetEmptySpaceSkipping(bool skipping);
   /**

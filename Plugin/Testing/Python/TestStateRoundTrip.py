@@ -34,6 +34,7 @@ t.check(fitted, "no ETF set from the filter")
 view = t.engine_view(simple)
 display = t.show_etf_volume(simple, reader, view, fitted)
 display.IntegrationMode = "Numerical"
+display.GradientMagnitudeSource = "Uploaded Per Voxel"
 display.ETFSampleDistance = 0.7
 simple.Render(view)
 before = os.path.join(args.temp, "pv_state_before_edit.png")
@@ -73,6 +74,7 @@ t.check(restored is not None, "no reader display in the loaded state")
 t.check(restored.Representation == "Ellipsoidal Gaussian Volume", "representation type not restored: %s" % restored.Representation)
 t.check(restored.ETFSet == edited, "the ETF Set was not restored as saved")
 t.check(restored.IntegrationMode == "Numerical", "integration mode not restored")
+t.check(restored.GradientMagnitudeSource == "Uploaded Per Voxel", "gradient magnitude source not restored")
 t.check(abs(restored.ETFSampleDistance - 0.7) < 1e-12, "sample distance not restored")
 simple.Render(view)
 again = os.path.join(args.temp, "pv_state_reloaded.png")
