@@ -34,6 +34,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeInput.cxx
     vtkEllipsoidalGaussianVolumeLighting.cxx
     vtkEllipsoidalGaussianVolumeShader.cxx
+    vtkEllipsoidalGaussianVolumeSkipping.cxx
     ${shader_sources}
   PRIVATE_HEADERS
     vtkEllipsoidalGaussianVolumeBlocks.h
@@ -42,6 +43,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeInput.h
     vtkEllipsoidalGaussianVolumeLighting.h
     vtkEllipsoidalGaussianVolumeShader.h
+    vtkEllipsoidalGaussianVolumeSkipping.h
     ${shader_headers})
 vtk_module_link(vtketf::ETFRenderingVolume PRIVATE vtketf::Core)
 

@@ -1,12 +1,12 @@
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
-#include "vtkEllipsoidalGaussianVolumeBlocks.h"
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
 #include "vtkEllipsoidalGaussianVolumeGradientImage.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
+#include "vtkEllipsoidalGaussianVolumeSkipping.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -21,8 +21,6 @@
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
-#include "vtkTextureObject.h"
-#include "vtkTimerLog.h"
 #include "vtkUniforms.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -68,20 +66,9 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeLighting Lighting;
   bool Shade = false; // the last render's volume was shaded
   vtkEllipsoidalGaussianVolumeFunctions Functions;
-  vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
-  bool FlagsValid = false;
-  vtkEllipsoidalGaussianVolumeBlocks Blocks;
+  vtkEllipsoidalGaussianVolumeSkipping Skipping; // the blocks and their textures
   vtkEllipsoidalGaussianVolumeGradientImage Gradient; // UPLOADED: (value, |grad|)
   bool Uploaded = false; // the last prepared render read the uploaded |grad|
-  // The block lists as an RGBA8 texture of (2 nx, ny, nz) texels, uploaded
-  // when the lists change (ListsUploaded false) and bound around the
-  // superclass's render.
-  vtkSmartPointer<vtkTextureObject> ListTexture;
-  bool ListsUploaded = false;
-  // The blocks' extinction bounds (kappa_b, and what the list drops) as an
-  // RG32F texture of (nx, ny, nz) texels, uploaded and bound the same way.
-  vtkSmartPointer<vtkTextureObject> ExtinctionTexture;
-  bool ExtinctionUploaded = false;
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
   int UniformComponents = 0;
@@ -146,7 +133,7 @@ void vtkEllipsoidalGaussianVolumeMapper::SetTransferFunction(
     return;
   }
   this->Impl->Observe(transferFunction);
-  this->Impl->FlagsValid = false;
+  this->Impl->Skipping.InvalidateFlags();
   this->Impl->WarnedNoTransferFunction = false;
   // Not Modified(): the superclass would rebuild its shader, and another set
   // of ETFs changes uniforms only. GetMTime() includes this time stamp.
@@ -264,27 +251,27 @@ double vtkEllipsoidalGaussianVolumeMapper::GetSkippingOpticalDepthBound()
 
 int vtkEllipsoidalGaussianVolumeMapper::GetBlockSize()
 {
-  return this->Impl->Blocks.GetBlockSize();
+  return this->Impl->Skipping.GetBlocks().GetBlockSize();
 }
 
 int* vtkEllipsoidalGaussianVolumeMapper::GetBlockCounts()
 {
-  return this->Impl->Blocks.GetBlockCounts();
+  return this->Impl->Skipping.GetBlocks().GetBlockCounts();
 }
 
 void vtkEllipsoidalGaussianVolumeMapper::GetBlockCounts(int counts[3])
 {
-  this->Impl->Blocks.GetBlockCounts(counts);
+  this->Impl->Skipping.GetBlocks().GetBlockCounts(counts);
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfActiveBlocks()
 {
-  return this->Impl->Blocks.GetNumberOfActiveBlocks();
+  return this->Impl->Skipping.GetBlocks().GetNumberOfActiveBlocks();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfEmptyBlocks()
 {
-  return this->Impl->Blocks.GetNumberOfEmptyBlocks();
+  return this->Impl->Skipping.GetBlocks().GetNumberOfEmptyBlocks();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfRenderedFunctions()
@@ -309,7 +296,7 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
   // UPLOADED builds the boxes from the (value, |grad|) image, whose |grad|
   // is NaN around each non-finite value: count the values read instead.
   return this->Impl->Uploaded ? this->Impl->Gradient.GetNumberOfNonFiniteValues()
-                              : this->Impl->Blocks.GetNumberOfNonFiniteValues();
+                              : this->Impl->Skipping.GetBlocks().GetNumberOfNonFiniteValues();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
@@ -409,16 +396,16 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
 
   // Block grid and the count of non-finite values: once per input change.
-  if (impl.Blocks.Update(boxInput, boxScalars, twoFields || impl.Uploaded,
+  if (impl.Skipping.GetBlocks().Update(boxInput, boxScalars, twoFields || impl.Uploaded,
         impl.Uploaded ? uploadedComponents : components))
   {
-    impl.FlagsValid = false;
+    impl.Skipping.InvalidateFlags();
     ++this->NumberOfInputScans;
     if (this->GetNumberOfNonFiniteValues() > 0)
     {
       vtkWarningMacro(<< this->GetNumberOfNonFiniteValues() << " of "
                       << (impl.Uploaded ? input->GetNumberOfPoints()
-                                        : impl.Blocks.GetNumberOfValues())
+                                        : impl.Skipping.GetBlocks().GetNumberOfValues())
                       << " input values read are NaN or infinite: they are treated as "
                          "transparent (a sample whose value or gradient reads one is not "
                          "composited, nor the segments that start or end at it).");
@@ -527,56 +514,24 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
                   << ".");
   }
 
-  // Block flags (when the drawn ETFs change).
-  if (!impl.FlagsValid || impl.Functions != impl.LastFlagged)
+  // Block flags (when the drawn ETFs change) and the skipping textures.
+  std::vector<std::string> uploadErrors;
+  if (impl.Skipping.Update(ren, uniforms, impl.Functions, SkippingOpticalDepth,
+        this->EmptySpaceSkipping, this->UsesBlockLists(), uploadErrors))
   {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(impl.Functions.GetCount());
-    for (int j = 0; j < impl.Functions.GetCount(); ++j)
-    {
-      auto& g = gaussians[j];
-      impl.Functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
-    }
-    // The per-ray budget is exact (the shader charges each leap); a list may
-    // drop a uniform share of it per block (a ray crosses fewer blocks than
-    // nx + ny + nz), and the shader charges that too.
-    const int* counts = impl.Blocks.GetBlockCounts();
-    impl.Blocks.ComputeActiveFlags(gaussians, SkippingOpticalDepth,
-      SkippingOpticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
-    impl.LastFlagged = impl.Functions;
-    impl.FlagsValid = true;
-    impl.ListsUploaded = false;
-    impl.ExtinctionUploaded = false;
-    if (this->UsesBlockLists())
-    {
-      this->UploadBlockLists(ren);
-    }
-    timer->StopTimer();
-    this->LastBlockUpdateSeconds = timer->GetElapsedTime();
+    this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds();
     ++this->NumberOfBlockUpdates;
   }
-  if (this->UsesBlockLists() && !impl.ListsUploaded)
+  for (const std::string& uploadError : uploadErrors)
   {
-    this->UploadBlockLists(ren); // lists turned on after the last block update
-  }
-  if (!this->UsesBlockLists())
-  {
-    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockMasks" });
-  }
-  if (this->EmptySpaceSkipping && !impl.ExtinctionUploaded)
-  {
-    this->UploadBlockExtinction(ren);
-  }
-  if (!this->EmptySpaceSkipping)
-  {
-    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockExtinction" });
+    vtkErrorMacro(<< uploadError);
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
     vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(
       (impl.Uploaded ? boxScalars : scalars)->GetDataType()),
-    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping ? &impl.Blocks : nullptr);
+    this->IntegrationMode == NUMERICAL,
+    this->EmptySpaceSkipping ? &impl.Skipping.GetBlocks() : nullptr);
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader
   // property it last saw: when this render draws another volume, rebuild (the
@@ -611,34 +566,11 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
       }
       ~ConfigurationScope() { this->Flag = false; }
     } scope(impl.ReportShaderConfiguration);
-    // The lists' texture is bound for the whole render; its unit reaches the
-    // sampler as the int custom uniform etf_blockMasks, which VTK sets on
-    // every frame (see vtkEllipsoidalGaussianVolumeShader).
-    vtkTextureObject* lists = this->UsesBlockLists() ? impl.ListTexture.Get() : nullptr;
-    vtkTextureObject* extinction =
-      this->EmptySpaceSkipping && impl.ExtinctionUploaded ? impl.ExtinctionTexture.Get() : nullptr;
-    if (lists)
-    {
-      lists->Activate();
-      vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
-        "etf_blockMasks", lists->GetTextureUnit());
-    }
-    if (extinction)
-    {
-      extinction->Activate();
-      vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi(
-        "etf_blockExtinction", extinction->GetTextureUnit());
-    }
+    impl.Skipping.Bind(vol->GetShaderProperty()->GetFragmentCustomUniforms(),
+      this->EmptySpaceSkipping, this->UsesBlockLists());
     this->SubstituteRenderedScalars(impl.Uploaded);
     this->Superclass::GPURender(ren, vol);
-    if (extinction)
-    {
-      extinction->Deactivate();
-    }
-    if (lists)
-    {
-      lists->Deactivate();
-    }
+    impl.Skipping.Unbind();
   }
   ++this->NumberOfRenders;
 
@@ -709,100 +641,28 @@ bool vtkEllipsoidalGaussianVolumeMapper::UsesBlockLists() const
 }
 
 //------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeMapper::UploadBlockLists(vtkRenderer* ren)
-{
-  Internals& impl = *this->Impl;
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
-  {
-    return;
-  }
-  if (!impl.ListTexture)
-  {
-    impl.ListTexture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  vtkTextureObject* texture = impl.ListTexture;
-  texture->SetContext(window);
-  texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  const int* counts = impl.Blocks.GetBlockCounts();
-  const std::vector<unsigned char>& texels = impl.Blocks.GetListTexels();
-  if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
-        const_cast<unsigned char*>(texels.data())))
-  {
-    vtkErrorMacro(<< "Cannot upload the block ETF lists (" << 2 * counts[0] << " x " << counts[1]
-                  << " x " << counts[2] << " RGBA8 texels).");
-    return;
-  }
-  impl.ListsUploaded = true;
-}
-
-//------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeMapper::UploadBlockExtinction(vtkRenderer* ren)
-{
-  Internals& impl = *this->Impl;
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
-  {
-    return;
-  }
-  if (!impl.ExtinctionTexture)
-  {
-    impl.ExtinctionTexture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  vtkTextureObject* texture = impl.ExtinctionTexture;
-  texture->SetContext(window);
-  texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  const int* counts = impl.Blocks.GetBlockCounts();
-  const std::vector<float>& texels = impl.Blocks.GetExtinctionTexels();
-  if (!texture->Create3DFromRaw(counts[0], counts[1], counts[2], 2, VTK_FLOAT,
-        const_cast<float*>(texels.data())))
-  {
-    vtkErrorMacro(<< "Cannot upload the block extinction bounds (" << counts[0] << " x "
-                  << counts[1] << " x " << counts[2] << " RG32F texels).");
-    return;
-  }
-  impl.ExtinctionUploaded = true;
-}
-
-//------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Impl->ListTexture)
-  {
-    this->Impl->ListTexture->ReleaseGraphicsResources(window);
-    this->Impl->ListsUploaded = false;
-  }
-  if (this->Impl->ExtinctionTexture)
-  {
-    this->Impl->ExtinctionTexture->ReleaseGraphicsResources(window);
-    this->Impl->ExtinctionUploaded = false;
-  }
+  this->Impl->Skipping.ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
 vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfBlockListEntries()
 {
-  return this->Impl->Blocks.GetNumberOfListEntries();
+  return this->Impl->Skipping.GetBlocks().GetNumberOfListEntries();
 }
 
 unsigned int vtkEllipsoidalGaussianVolumeMapper::GetBlockListWord(int block, int word)
 {
-  if (block < 0 || block >= this->Impl->Blocks.GetNumberOfBlocks() || word < 0 || word > 1 ||
-    !this->Impl->FlagsValid)
+  const vtkEllipsoidalGaussianVolumeSkipping& skipping = this->Impl->Skipping;
+  if (block < 0 || block >= skipping.GetBlocks().GetNumberOfBlocks() || word < 0 || word > 1 ||
+    !skipping.GetFlagsValid())
   {
     vtkErrorMacro(<< "GetBlockListWord: no block " << block << ", word " << word
                   << " at the last block update.");
     return 0;
   }
-  return this->Impl->Blocks.GetListWord(block, word);
+  return skipping.GetBlocks().GetListWord(block, word);
 }
 
 //------------------------------------------------------------------------------
@@ -841,19 +701,20 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
      << "\n";
   os << indent << "NumberOfGradientComputations: " << this->NumberOfGradientComputations << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
-  os << indent << "BlockListEntries: " << impl.Blocks.GetNumberOfListEntries() << "\n";
+  vtkEllipsoidalGaussianVolumeBlocks& blocks = impl.Skipping.GetBlocks();
+  os << indent << "BlockListEntries: " << blocks.GetNumberOfListEntries() << "\n";
   os << indent << "LastBlockUpdateSeconds: " << this->LastBlockUpdateSeconds << "\n";
   os << indent << "Shaded (last render): " << (impl.Shade ? "yes" : "no") << ", "
      << this->GetNumberOfShadingLights() << " light(s)\n";
   os << indent << "MaximumNumberOfFunctions: " << MaximumFunctions << "\n";
   os << indent << "RenderedFunctions: " << impl.Functions.GetCount() << " of "
      << impl.Functions.GetNumberOfEligible() << " eligible\n";
-  const int* counts = impl.Blocks.GetBlockCounts();
-  os << indent << "BlockSize: " << impl.Blocks.GetBlockSize() << "\n";
+  const int* counts = blocks.GetBlockCounts();
+  os << indent << "BlockSize: " << blocks.GetBlockSize() << "\n";
   os << indent << "BlockCounts: " << counts[0] << " " << counts[1] << " " << counts[2] << "\n";
-  os << indent << "ActiveBlocks: " << impl.Blocks.GetNumberOfActiveBlocks() << "\n";
-  os << indent << "EmptyBlocks: " << impl.Blocks.GetNumberOfEmptyBlocks() << "\n";
-  os << indent << "NonFiniteValues: " << impl.Blocks.GetNumberOfNonFiniteValues() << "\n";
+  os << indent << "ActiveBlocks: " << blocks.GetNumberOfActiveBlocks() << "\n";
+  os << indent << "EmptyBlocks: " << blocks.GetNumberOfEmptyBlocks() << "\n";
+  os << indent << "NonFiniteValues: " << blocks.GetNumberOfNonFiniteValues() << "\n";
   os << indent << "UniformComponents: " << impl.UniformComponents << " (GL limit "
      << impl.UniformLimit << ")\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";

@@ -376,8 +376,6 @@ private:
   // False when the render must stop (messages given); prepares uniforms and blocks.
   bool PrepareRender(vtkRenderer* ren, vtkVolume* vol);
   bool UsesBlockLists() const;
-  void UploadBlockLists(vtkRenderer* ren);
-  void UploadBlockExtinction(vtkRenderer* ren);
   void CountUploads();
   // The superclass's copy of the input renders the (value, |grad|) array
   // with UPLOADED, the input's scalars otherwise.

@@ -1,0 +1,192 @@
+#include "vtkEllipsoidalGaussianVolumeSkipping.h"
+
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUniforms.h"
+
+#include <algorithm>
+
+namespace
+{
+// An empty 3D texture object for the window, nearest texels clamped at the edges.
+vtkTextureObject* PrepareTexture(
+  vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* window)
+{
+  if (!texture)
+  {
+    texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  return texture;
+}
+} // namespace
+
+vtkEllipsoidalGaussianVolumeSkipping::vtkEllipsoidalGaussianVolumeSkipping() = default;
+vtkEllipsoidalGaussianVolumeSkipping::~vtkEllipsoidalGaussianVolumeSkipping() = default;
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms* uniforms,
+  const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
+  bool lists, std::vector<std::string>& errors)
+{
+  std::string error;
+  bool updated = false;
+  if (!this->FlagsValid || functions != this->LastFlagged)
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(functions.GetCount());
+    for (int j = 0; j < functions.GetCount(); ++j)
+    {
+      auto& g = gaussians[j];
+      functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
+    }
+    // The per-ray budget is exact (the shader charges each leap); a list may
+    // drop a uniform share of it per block (a ray crosses fewer blocks than
+    // nx + ny + nz), and the shader charges that too.
+    const int* counts = this->Blocks.GetBlockCounts();
+    this->Blocks.ComputeActiveFlags(
+      gaussians, opticalDepth, opticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
+    this->LastFlagged = functions;
+    this->FlagsValid = true;
+    this->ListsUploaded = false;
+    this->ExtinctionUploaded = false;
+    if (lists && !this->UploadLists(ren, error) && !error.empty())
+    {
+      errors.push_back(error);
+    }
+    timer->StopTimer();
+    this->LastUpdateSeconds = timer->GetElapsedTime();
+    updated = true;
+  }
+  if (lists && !this->ListsUploaded)
+  {
+    // lists turned on after the last flag update
+    if (!this->UploadLists(ren, error) && !error.empty())
+    {
+      errors.push_back(error);
+    }
+  }
+  if (!lists)
+  {
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockMasks" });
+  }
+  if (skipping && !this->ExtinctionUploaded)
+  {
+    if (!this->UploadExtinction(ren, error) && !error.empty())
+    {
+      errors.push_back(error);
+    }
+  }
+  if (!skipping)
+  {
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockExtinction" });
+  }
+  return updated;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::UploadLists(vtkRenderer* ren, std::string& error)
+{
+  error.clear();
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return false;
+  }
+  vtkTextureObject* texture = PrepareTexture(this->ListTexture, window);
+  const int* counts = this->Blocks.GetBlockCounts();
+  const std::vector<unsigned char>& texels = this->Blocks.GetListTexels();
+  if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
+        const_cast<unsigned char*>(texels.data())))
+  {
+    error = "Cannot upload the block ETF lists (" + std::to_string(2 * counts[0]) + " x " +
+      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) + " RGBA8 texels).";
+    return false;
+  }
+  this->ListsUploaded = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::UploadExtinction(vtkRenderer* ren, std::string& error)
+{
+  error.clear();
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return false;
+  }
+  vtkTextureObject* texture = PrepareTexture(this->ExtinctionTexture, window);
+  const int* counts = this->Blocks.GetBlockCounts();
+  const std::vector<float>& texels = this->Blocks.GetExtinctionTexels();
+  if (!texture->Create3DFromRaw(
+        counts[0], counts[1], counts[2], 2, VTK_FLOAT, const_cast<float*>(texels.data())))
+  {
+    error = "Cannot upload the block extinction bounds (" + std::to_string(counts[0]) + " x " +
+      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) + " RG32F texels).";
+    return false;
+  }
+  this->ExtinctionUploaded = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeSkipping::Bind(vtkUniforms* uniforms, bool skipping, bool lists)
+{
+  // The textures are bound for the whole render; their units reach the
+  // samplers as the int custom uniforms etf_blockMasks and
+  // etf_blockExtinction, which VTK sets on every frame (see
+  // vtkEllipsoidalGaussianVolumeShader).
+  this->BoundLists = lists ? this->ListTexture.Get() : nullptr;
+  this->BoundExtinction =
+    skipping && this->ExtinctionUploaded ? this->ExtinctionTexture.Get() : nullptr;
+  if (this->BoundLists)
+  {
+    this->BoundLists->Activate();
+    uniforms->SetUniformi("etf_blockMasks", this->BoundLists->GetTextureUnit());
+  }
+  if (this->BoundExtinction)
+  {
+    this->BoundExtinction->Activate();
+    uniforms->SetUniformi("etf_blockExtinction", this->BoundExtinction->GetTextureUnit());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeSkipping::Unbind()
+{
+  if (this->BoundExtinction)
+  {
+    this->BoundExtinction->Deactivate();
+  }
+  if (this->BoundLists)
+  {
+    this->BoundLists->Deactivate();
+  }
+  this->BoundLists = nullptr;
+  this->BoundExtinction = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeSkipping::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->ListTexture)
+  {
+    this->ListTexture->ReleaseGraphicsResources(window);
+    this->ListsUploaded = false;
+  }
+  if (this->ExtinctionTexture)
+  {
+    this->ExtinctionTexture->ReleaseGraphicsResources(window);
+    this->ExtinctionUploaded = false;
+  }
+}

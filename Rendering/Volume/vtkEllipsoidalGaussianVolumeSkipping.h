@@ -1,0 +1,89 @@
+/**
+ * @class   vtkEllipsoidalGaussianVolumeSkipping
+ * @brief   the empty-space-skipping GPU resources of the ETF mapper
+ *
+ * Private helper of vtkEllipsoidalGaussianVolumeMapper (not wrapped). It owns
+ * the block grid (vtkEllipsoidalGaussianVolumeBlocks) and the two textures the
+ * skipping shader reads: the blocks' extinction bounds (kappa_b, and what the
+ * list drops) as an RG32F texture of (nx, ny, nz) texels, and, with
+ * BlockFunctionLists, the block ETF lists as an RGBA8 texture of
+ * (2 nx, ny, nz) texels. The flags are recomputed when the drawn ETFs change
+ * (or after InvalidateFlags()), each texture is uploaded once after that and
+ * bound around the superclass's render (Bind() / Unbind()).
+ *
+ * GL errors are returned as messages for the mapper to report.
+ */
+#ifndef vtkEllipsoidalGaussianVolumeSkipping_h
+#define vtkEllipsoidalGaussianVolumeSkipping_h
+
+#include "vtkEllipsoidalGaussianVolumeBlocks.h"    // For the blocks (a member)
+#include "vtkEllipsoidalGaussianVolumeFunctions.h" // For the last flagged ETFs (a member)
+#include "vtkSmartPointer.h"                       // For the textures
+
+#include <string> // For the errors
+#include <vector> // For the errors
+
+class vtkRenderer;
+class vtkTextureObject;
+class vtkUniforms;
+class vtkWindow;
+
+class vtkEllipsoidalGaussianVolumeSkipping
+{
+public:
+  vtkEllipsoidalGaussianVolumeSkipping();
+  ~vtkEllipsoidalGaussianVolumeSkipping();
+
+  vtkEllipsoidalGaussianVolumeBlocks& GetBlocks() { return this->Blocks; }
+  const vtkEllipsoidalGaussianVolumeBlocks& GetBlocks() const { return this->Blocks; }
+
+  /** The next Update() recomputes the flags (new boxes, another ETF set). */
+  void InvalidateFlags() { this->FlagsValid = false; }
+  /** Whether the flags (and lists) describe the last drawn ETFs. */
+  bool GetFlagsValid() const { return this->FlagsValid; }
+
+  /**
+   * Recompute the blocks' flags when the drawn ETFs (functions) changed or
+   * were invalidated, with opticalDepth the per-ray budget, then upload what
+   * this render reads: the lists when lists, the extinction bounds when
+   * skipping; a texture not read is dropped from uniforms. True when the
+   * flags were recomputed (a block update, which took
+   * GetLastUpdateSeconds()). Upload failures are appended to errors.
+   */
+  bool Update(vtkRenderer* ren, vtkUniforms* uniforms,
+    const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
+    bool lists, std::vector<std::string>& errors);
+  /** Seconds of the last flag update (the flags and the lists' upload). */
+  double GetLastUpdateSeconds() const { return this->LastUpdateSeconds; }
+
+  /**
+   * Activate the textures the render reads (the lists when lists, the
+   * extinction bounds when skipping and uploaded) and give their units to
+   * the samplers etf_blockMasks and etf_blockExtinction of uniforms.
+   */
+  void Bind(vtkUniforms* uniforms, bool skipping, bool lists);
+  /** Deactivate what Bind() activated. */
+  void Unbind();
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  // False (with an error, none without a GL window) when not uploaded.
+  bool UploadLists(vtkRenderer* ren, std::string& error);
+  bool UploadExtinction(vtkRenderer* ren, std::string& error);
+
+  vtkEllipsoidalGaussianVolumeBlocks Blocks;
+  vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
+  bool FlagsValid = false;
+  double LastUpdateSeconds = 0.0;
+  // Each uploaded when the flags change (its flag false) and bound around
+  // the superclass's render.
+  vtkSmartPointer<vtkTextureObject> ListTexture;
+  bool ListsUploaded = false;
+  vtkSmartPointer<vtkTextureObject> ExtinctionTexture;
+  bool ExtinctionUploaded = false;
+  vtkTextureObject* BoundLists = nullptr;
+  vtkTextureObject* BoundExtinction = nullptr;
+};
+
+#endif
