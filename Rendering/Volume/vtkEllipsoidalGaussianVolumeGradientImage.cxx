@@ -129,3 +129,29 @@ bool vtkEllipsoidalGaussianVolumeGradientImage::Update(
   this->LastComputeSeconds = timer->GetElapsedTime();
   return true;
 }
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeGradientImage::Substitute(
+  vtkImageData* copy, vtkDataArray* rendered) const
+{
+  // The (value, |grad|) array carries the rendered array's name and replaces
+  // it in the copy's point data (vtkFieldData::AddArray replaces an array of
+  // the same name in place: same index, so selection by name or id finds it;
+  // SetScalars when it was the active scalars). A new array differs from the
+  // texture's loaded scalars, so the superclass uploads it; an unchanged one
+  // is not uploaded again.
+  vtkDataArray* gradient = this->Array;
+  if (!gradient || !rendered || rendered == gradient)
+  {
+    return false;
+  }
+  if (rendered == copy->GetPointData()->GetScalars())
+  {
+    copy->GetPointData()->SetScalars(gradient);
+  }
+  else
+  {
+    copy->GetPointData()->AddArray(gradient);
+  }
+  return true;
+}

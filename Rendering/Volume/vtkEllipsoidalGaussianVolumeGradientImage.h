@@ -58,6 +58,13 @@ public:
   double GetLastComputeSeconds() const { return this->LastComputeSeconds; }
   /** Drop the image (its memory) until the next Update. */
   void Release();
+  /**
+   * Make copy, the mapper's shallow copy of its input, render the
+   * (value, |grad|) array in place of rendered, the array it renders now.
+   * False when there is nothing to replace (no array, no rendered array, or
+   * the copy renders it already). The input itself is never changed.
+   */
+  bool Substitute(vtkImageData* copy, vtkDataArray* rendered) const;
 
 private:
   vtkSmartPointer<vtkImageData> Image;

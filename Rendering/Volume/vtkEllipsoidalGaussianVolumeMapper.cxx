@@ -318,52 +318,9 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfShadingLights()
 }
 
 //------------------------------------------------------------------------------
-bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolume* vol)
+bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkDataArray* scalars)
 {
   Internals& impl = *this->Impl;
-  vtkEllipsoidalGaussianTransferFunction* tf = impl.TransferFunction;
-  if (!tf)
-  {
-    if (!impl.WarnedNoTransferFunction)
-    {
-      vtkWarningMacro("No ETF transfer function set: nothing is drawn.");
-      impl.WarnedNoTransferFunction = true;
-    }
-    return false;
-  }
-  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    static const char* const names[] = { "COMPOSITE_BLEND", "MAXIMUM_INTENSITY_BLEND",
-      "MINIMUM_INTENSITY_BLEND", "AVERAGE_INTENSITY_BLEND", "ADDITIVE_BLEND", "ISOSURFACE_BLEND",
-      "SLICE_BLEND" };
-    const int mode = this->GetBlendMode();
-    vtkWarningMacro(<< "Blend mode " << mode << " ("
-                    << (mode >= 0 && mode < 7 ? names[mode] : "unknown")
-                    << ") is not supported: ETFs are composited front to back "
-                       "(COMPOSITE_BLEND) only; nothing is drawn.");
-    return false;
-  }
-
-  // The input against the set's feature space.
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  int cellFlag = 0;
-  vtkDataArray* scalars = input
-    ? vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
-        this->ArrayName, cellFlag)
-    : nullptr;
-  std::string message;
-  switch (impl.Input.Check(input, scalars, cellFlag, tf->GetFeatureSpace(), vol->GetProperty(),
-    message))
-  {
-    case vtkEllipsoidalGaussianVolumeInput::INVALID:
-      vtkErrorMacro(<< "Cannot render: " << message << ".");
-      return false;
-    case vtkEllipsoidalGaussianVolumeInput::EMPTY:
-      vtkWarningMacro(<< "Nothing to render: " << message << ".");
-      return false;
-    default:
-      break;
-  }
   const bool twoFields = impl.Input.GetTwoFields();
   const int* components = impl.Input.GetComponents();
 
@@ -411,6 +368,16 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
                          "composited, nor the segments that start or end at it).");
     }
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
+  vtkRenderer* ren, vtkVolume* vol, vtkImageData* input, vtkDataArray* scalars)
+{
+  Internals& impl = *this->Impl;
+  const bool twoFields = impl.Input.GetTwoFields();
+  const int* components = impl.Input.GetComponents();
 
   // Gradient shading: its uniforms first, since the number of lights is a
   // compile-time constant of the shader, as ShadeOn itself (a change rebuilds once).
@@ -483,7 +450,14 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
                      "use ANALYTIC.");
     return false;
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeMapper::PackFunctions(
+  vtkEllipsoidalGaussianTransferFunction* tf, vtkVolume* vol)
+{
+  Internals& impl = *this->Impl;
   // ETF uniforms: values only, so edits never rebuild the shader.
   double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   if (!(unitDistance > 0.0))
@@ -513,6 +487,64 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
                        impl.Functions.GetTruncated())
                   << ".");
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& impl = *this->Impl;
+  vtkEllipsoidalGaussianTransferFunction* tf = impl.TransferFunction;
+  if (!tf)
+  {
+    if (!impl.WarnedNoTransferFunction)
+    {
+      vtkWarningMacro("No ETF transfer function set: nothing is drawn.");
+      impl.WarnedNoTransferFunction = true;
+    }
+    return false;
+  }
+  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    static const char* const names[] = { "COMPOSITE_BLEND", "MAXIMUM_INTENSITY_BLEND",
+      "MINIMUM_INTENSITY_BLEND", "AVERAGE_INTENSITY_BLEND", "ADDITIVE_BLEND", "ISOSURFACE_BLEND",
+      "SLICE_BLEND" };
+    const int mode = this->GetBlendMode();
+    vtkWarningMacro(<< "Blend mode " << mode << " ("
+                    << (mode >= 0 && mode < 7 ? names[mode] : "unknown")
+                    << ") is not supported: ETFs are composited front to back "
+                       "(COMPOSITE_BLEND) only; nothing is drawn.");
+    return false;
+  }
+
+  // The input against the set's feature space.
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  int cellFlag = 0;
+  vtkDataArray* scalars = input
+    ? vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
+        this->ArrayName, cellFlag)
+    : nullptr;
+  std::string message;
+  switch (impl.Input.Check(input, scalars, cellFlag, tf->GetFeatureSpace(), vol->GetProperty(),
+    message))
+  {
+    case vtkEllipsoidalGaussianVolumeInput::INVALID:
+      vtkErrorMacro(<< "Cannot render: " << message << ".");
+      return false;
+    case vtkEllipsoidalGaussianVolumeInput::EMPTY:
+      vtkWarningMacro(<< "Nothing to render: " << message << ".");
+      return false;
+    default:
+      break;
+  }
+
+  if (!this->PrepareBlocks(input, scalars) || !this->PrepareShader(ren, vol, input, scalars))
+  {
+    return false;
+  }
+  this->PackFunctions(tf, vol);
+
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
 
   // Block flags (when the drawn ETFs change) and the skipping textures.
   std::vector<std::string> uploadErrors;
@@ -529,7 +561,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
     vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(
-      (impl.Uploaded ? boxScalars : scalars)->GetDataType()),
+      (impl.Uploaded ? impl.Gradient.GetArray() : scalars)->GetDataType()),
     this->IntegrationMode == NUMERICAL,
     this->EmptySpaceSkipping ? &impl.Skipping.GetBlocks() : nullptr);
 
@@ -587,12 +619,8 @@ void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded
 {
   // The superclass renders TransformedInputs[0], its shallow copy of the
   // input (remade when the input changes), through the mapper's scalar
-  // selection. The (value, |grad|) array carries the rendered array's name
-  // and replaces it in the copy's point data (vtkFieldData::AddArray replaces
-  // an array of the same name in place: same index, so selection by name or
-  // id finds it; SetScalars when it was the active scalars). The input itself
-  // is never changed. A new array differs from the texture's loaded scalars,
-  // so the superclass uploads it; an unchanged one is not uploaded again.
+  // selection: with UPLOADED the gradient image's array replaces the
+  // rendered one in the copy, the input itself is never changed.
   auto found = this->TransformedInputs.find(0);
   vtkImageData* copy =
     found == this->TransformedInputs.end() ? nullptr : vtkImageData::SafeDownCast(found->second);
@@ -603,21 +631,8 @@ void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded
   int cellFlag = 0;
   vtkDataArray* rendered = vtkAbstractMapper::GetScalars(copy, this->ScalarMode,
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  vtkDataArray* gradient = this->Impl->Gradient.GetArray();
-  bool substituted = false;
-  if (uploaded && gradient && rendered && rendered != gradient)
-  {
-    if (rendered == copy->GetPointData()->GetScalars())
-    {
-      copy->GetPointData()->SetScalars(gradient);
-    }
-    else
-    {
-      copy->GetPointData()->AddArray(gradient);
-    }
-    substituted = true;
-  }
-  else if (!uploaded && rendered && this->GetInput() &&
+  bool substituted = uploaded && this->Impl->Gradient.Substitute(copy, rendered);
+  if (!uploaded && rendered && this->GetInput() &&
     rendered != vtkAbstractMapper::GetScalars(this->GetInput(), this->ScalarMode,
                   this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag))
   {

@@ -116,6 +116,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataArray;
 class vtkEllipsoidalGaussianTransferFunction;
 class vtkImageData;
 
@@ -375,6 +376,14 @@ private:
 
   // False when the render must stop (messages given); prepares uniforms and blocks.
   bool PrepareRender(vtkRenderer* ren, vtkVolume* vol);
+  // Its steps. UPLOADED's (value, |grad|) image and the block grid (once per
+  // input change); false when the image cannot be built.
+  bool PrepareBlocks(vtkImageData* input, vtkDataArray* scalars);
+  // Shading uniforms, the shader replacements and the GL's uniform budget;
+  // false when the shader cannot be applied or exceeds the budget.
+  bool PrepareShader(vtkRenderer* ren, vtkVolume* vol, vtkImageData* input, vtkDataArray* scalars);
+  // The drawn ETFs as uniform values (edits never rebuild the shader).
+  void PackFunctions(vtkEllipsoidalGaussianTransferFunction* tf, vtkVolume* vol);
   bool UsesBlockLists() const;
   void CountUploads();
   // The superclass's copy of the input renders the (value, |grad|) array
