@@ -8,6 +8,7 @@
 #include "vtkETFJSONReader.h"
 #include "vtkETFJSONWriter.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
+#include "etfTestArguments.h"
 #include "etfMessageObserver.h"
 #include "etfTestUtilities.h"
 #include "etfTransferFunctionSnapshot.h"
@@ -30,18 +31,6 @@ namespace
 {
 using ETF = vtkEllipsoidalGaussianTransferFunction;
 using Clock = std::chrono::steady_clock;
-
-std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-  {
-    if (std::string(argv[i]) == flag)
-    {
-      return argv[i + 1];
-    }
-  }
-  return fallback;
-}
 
 double Seconds(Clock::time_point start)
 {
@@ -534,11 +523,11 @@ void TestFiles(const std::string& tempDir)
 
 int main(int argc, char* argv[])
 {
-  const std::string tempDir = Argument(argc, argv, "-T", ".");
+  const std::string tempDir = etf_test::Argument(argc, argv, "-T", ".");
   TestFiles(tempDir);
   TestRoundTrip(tempDir);
   TestHandWrittenDocument();
-  TestShippedVersion1Files(Argument(argc, argv, "-D", "."));
+  TestShippedVersion1Files(etf_test::Argument(argc, argv, "-D", "."));
   TestMalformed();
   TestStrict();
   TestLimits(tempDir);

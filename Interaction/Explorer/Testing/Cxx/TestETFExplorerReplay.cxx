@@ -19,6 +19,7 @@
 // - the viewports are laid out once per window size / strip height, not per
 //   frame: all the frames above did it once (SetRenderWindow); a resize and a
 //   new StripHeight each lay out once more, with the viewports they ask for.
+#include "etfTestArguments.h"
 #include "etfImageComparison.h"
 #include "etfTestCheck.h"
 
@@ -53,14 +54,6 @@ using etf_test::Check;
 
 namespace
 {
-std::string Argument(int argc, char* argv[], const char* flag)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == flag)
-      return argv[i + 1];
-  return ".";
-}
-
 struct Frames
 {
   vtkEllipsoidalGaussianVolumeMapper* Mapper = nullptr;
@@ -98,9 +91,9 @@ void EditorPixel(vtkETFExplorer* explorer, const double f[2], int pixel[2])
 
 int main(int argc, char* argv[])
 {
-  const std::string data = Argument(argc, argv, "-D");
-  const std::string baselines = Argument(argc, argv, "-V");
-  const std::string temporary = Argument(argc, argv, "-T");
+  const std::string data = etf_test::Argument(argc, argv, "-D", ".");
+  const std::string baselines = etf_test::Argument(argc, argv, "-V", ".");
+  const std::string temporary = etf_test::Argument(argc, argv, "-T", ".");
 
   vtkNew<vtkETFVolumeReader> reader;
   reader->SetFileName((data + "/engine_ct.nhdr").c_str());

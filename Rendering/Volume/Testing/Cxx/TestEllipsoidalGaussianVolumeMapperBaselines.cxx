@@ -10,6 +10,7 @@
 #include "vtkETFJSONReader.h"
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "etfTestArguments.h"
 #include "etfImageComparison.h"
 #include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
@@ -37,18 +38,6 @@ namespace
 {
 constexpr int Size = 256;
 constexpr double BadPixelLevels = 24.0; // a pixel is bad when a channel is off by more
-
-std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-  {
-    if (std::string(argv[i]) == flag)
-    {
-      return argv[i + 1];
-    }
-  }
-  return fallback;
-}
 
 bool FileExists(const std::string& path)
 {
@@ -170,9 +159,9 @@ void RenderDataset(const std::string& dataDir, const std::string& baselineDir,
 
 int main(int argc, char* argv[])
 {
-  const std::string dataDir = Argument(argc, argv, "-D", "Data");
+  const std::string dataDir = etf_test::Argument(argc, argv, "-D", "Data");
   const std::string baselineDir =
-    Argument(argc, argv, "-V", "Testing/Data/Baseline");
+    etf_test::Argument(argc, argv, "-V", "Testing/Data/Baseline");
   const std::string etfDir = baselineDir + "/..";
   const char* env = std::getenv("ETF_UPDATE_BASELINES");
   const bool update = env && std::string(env) == "1";

@@ -17,6 +17,7 @@
 //   lists on == skipping on without lists == skipping off within TOLERANCE
 //   at 256 x 256 (leaps and lists charge one per-ray budget), and the lists
 //   drop entries (fewer than the blocks with a non-empty list x ETFs).
+#include "etfTestArguments.h"
 #include "etfMapperTestScene.h"
 #include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
@@ -279,23 +280,12 @@ void EngineScene(const std::string& dataDir)
   }
 }
 
-std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-  {
-    if (std::string(argv[i]) == flag)
-    {
-      return argv[i + 1];
-    }
-  }
-  return fallback;
-}
 } // namespace
 
 int main(int argc, char* argv[])
 {
   SyntheticScene();
   RampEdit();
-  EngineScene(Argument(argc, argv, "-D", "Data"));
+  EngineScene(etf_test::Argument(argc, argv, "-D", "Data"));
   return ETF_TEST_RESULT();
 }

@@ -12,6 +12,7 @@
 //   rays leap the air (fewer active blocks than blocks, and an image that
 //   differs, within the bound).
 // Both with ANALYTIC and POINT_SAMPLED (their leaps remove different samples).
+#include "etfTestArguments.h"
 #include "etfMapperTestScene.h"
 #include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
@@ -82,22 +83,11 @@ bool HasFloatValues(const std::vector<float>& rgba)
   return false;
 }
 
-std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-  {
-    if (std::string(argv[i]) == flag)
-    {
-      return argv[i + 1];
-    }
-  }
-  return fallback;
-}
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  const std::string dataDir = Argument(argc, argv, "-D", "Data");
+  const std::string dataDir = etf_test::Argument(argc, argv, "-D", "Data");
   etf_test::EngineWithSuggestions engine;
   if (!engine.Load(dataDir))
   {

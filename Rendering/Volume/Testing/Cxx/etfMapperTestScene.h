@@ -79,35 +79,46 @@ inline void LookDown(vtkRenderer* renderer, double centerX = 15.5, double scale 
   renderer->ResetCameraClippingRange();
 }
 
-/// Window RGBA floats, bottom row first.
-inline std::vector<float> ReadPixels(vtkRenderWindow* window)
+/// Window RGBA floats (size x size from the corner), bottom row first.
+inline std::vector<float> ReadPixels(vtkRenderWindow* window, int size = SceneSize)
 {
   vtkNew<vtkFloatArray> pixels;
-  window->GetRGBAPixelData(0, 0, SceneSize - 1, SceneSize - 1, 0, pixels);
-  return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * SceneSize * SceneSize);
+  window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, pixels);
+  return std::vector<float>(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * size * size);
 }
 
-struct Scene
+/// The volume of every mapper test, wired: the mapper at a fixed sample
+/// distance, linear interpolation, opacity unit distance 1.
+struct MapperVolume
 {
-  vtkRenderWindow* Window = SharedWindow();
-  vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
-  vtkNew<vtkEllipsoidalGaussianTransferFunction> Functions;
 
-  Scene(vtkImageData* image, double sampleDistance)
+  explicit MapperVolume(double sampleDistance)
   {
-    this->Window->AddRenderer(this->Renderer);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Mapper->SetInputData(image);
-    this->Mapper->SetTransferFunction(this->Functions);
     this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Mapper->SetSampleDistance(sampleDistance);
     this->Property->SetInterpolationTypeToLinear();
     this->Property->SetScalarOpacityUnitDistance(1.0);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(this->Property);
+  }
+};
+
+struct Scene : MapperVolume
+{
+  vtkRenderWindow* Window = SharedWindow();
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> Functions;
+
+  Scene(vtkImageData* image, double sampleDistance)
+    : MapperVolume(sampleDistance)
+  {
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Mapper->SetInputData(image);
+    this->Mapper->SetTransferFunction(this->Functions);
     this->Renderer->AddVolume(this->Volume);
     LookDown(this->Renderer);
   }

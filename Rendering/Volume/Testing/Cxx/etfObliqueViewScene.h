@@ -5,8 +5,8 @@
 #ifndef etfObliqueViewScene_h
 #define etfObliqueViewScene_h
 
-#include "vtkEllipsoidalGaussianTransferFunction.h"
-#include "vtkEllipsoidalGaussianVolumeMapper.h"
+#include "etfMapperTestScene.h"
+
 #include "vtkGMMHistogramFilter.h"
 
 #include "vtkCamera.h"
@@ -25,29 +25,21 @@
 
 namespace etf_test
 {
-/// A size x size window on one ETF mapper: fixed sample distance (in the
-/// mapper's units), linear interpolation, opacity unit distance 1.
-struct ObliqueView
+/// A size x size window of its own on one ETF mapper (MapperVolume's
+/// settings), seen from 30 degrees round and 20 up.
+struct ObliqueView : MapperVolume
 {
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkEllipsoidalGaussianVolumeMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
   int Size;
 
   ObliqueView(int size, double sampleDistance)
-    : Size(size)
+    : MapperVolume(sampleDistance)
+    , Size(size)
   {
     this->Window->SetSize(size, size);
     this->Window->SetMultiSamples(0);
     this->Window->AddRenderer(this->Renderer);
-    this->Mapper->SetAutoAdjustSampleDistances(0);
-    this->Mapper->SetSampleDistance(sampleDistance);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Property->SetScalarOpacityUnitDistance(1.0);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
     this->Renderer->AddVolume(this->Volume);
   }
 
@@ -66,10 +58,7 @@ struct ObliqueView
   std::vector<float> Grab()
   {
     this->Window->Render();
-    vtkNew<vtkFloatArray> pixels;
-    this->Window->GetRGBAPixelData(0, 0, this->Size - 1, this->Size - 1, 0, pixels);
-    return std::vector<float>(
-      pixels->GetPointer(0), pixels->GetPointer(0) + 4 * this->Size * this->Size);
+    return ReadPixels(this->Window, this->Size);
   }
 };
 
