@@ -21,6 +21,8 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
+#include "etfTestArguments.h" // etf_test::Argument, used by the editor tests
+
 #include <cmath>
 #include <string>
 
@@ -29,18 +31,6 @@ VTK_MODULE_INIT(vtkRenderingContextOpenGL2);
 
 namespace etf_test
 {
-inline std::string Argument(int argc, char* argv[], const char* flag, const char* fallback)
-{
-  for (int i = 1; i + 1 < argc; ++i)
-  {
-    if (std::string(argv[i]) == flag)
-    {
-      return argv[i + 1];
-    }
-  }
-  return fallback;
-}
-
 /// Counts the item's interaction and selection events.
 class EventCounter : public vtkCommand
 {
