@@ -60,14 +60,8 @@ def main():
     status = dock.findChild(QtWidgets.QLabel, "ETFEditorStatus")
     t.check(editor is not None and status is not None, "the panel has no editor view / status")
 
-    reader = simple.NrrdReader(FileName=os.environ["ETF_GUI_DATA"])
-    reader.UpdatePipeline()
-    fit = GaussianMixtureHistogram(Input=reader)  # noqa: F821 (LoadPlugin defines it)
-    fit.Scalars = ["POINTS", "ImageFile"]
-    fit.UpdatePipeline()
-    fit.UpdatePropertyInformation()
-    fitted = fit.GetProperty("TransferFunctionJSON").GetElement(0)
-    t.check(fitted, "no ETF set from the filter")
+    reader, fit, fitted = t.fit_volume(
+        simple, GaussianMixtureHistogram, os.environ["ETF_GUI_DATA"])  # noqa: F821 (LoadPlugin defines it)
 
     view = simple.GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0

@@ -22,14 +22,7 @@ import etf_pv_testing as t
 args = t.arguments()
 simple.LoadPlugin(args.plugin, remote=False, ns=globals())
 
-reader = simple.NrrdReader(FileName=args.data)
-reader.UpdatePipeline()
-fit = GaussianMixtureHistogram(Input=reader)  # noqa: F821 (LoadPlugin defines it)
-fit.Scalars = ["POINTS", "ImageFile"]
-fit.UpdatePipeline()
-fit.UpdatePropertyInformation()
-fitted = fit.GetProperty("TransferFunctionJSON").GetElement(0)
-t.check(fitted, "no ETF set from the filter")
+reader, fit, fitted = t.fit_volume(simple, GaussianMixtureHistogram, args.data)  # noqa: F821 (LoadPlugin defines it)
 
 view = t.engine_view(simple)
 display = t.show_etf_volume(simple, reader, view, fitted)

@@ -113,6 +113,22 @@ def engine_view(simple, size=(400, 400)):
     return view
 
 
+def fit_volume(simple, make_filter, path):
+    """Reads the .nhdr at path, fits it with make_filter (the plugin's
+    GaussianMixtureHistogram, which LoadPlugin defines in the script's
+    namespace) on its ImageFile array, and returns (reader, filter, the
+    fitted set's JSON text); fails when the filter gives no set."""
+    reader = simple.NrrdReader(FileName=path)
+    reader.UpdatePipeline()
+    fit = make_filter(Input=reader)
+    fit.Scalars = ["POINTS", "ImageFile"]
+    fit.UpdatePipeline()
+    fit.UpdatePropertyInformation()
+    fitted = fit.GetProperty("TransferFunctionJSON").GetElement(0)
+    check(fitted, "no ETF set from the filter")
+    return reader, fit, fitted
+
+
 def show_etf_volume(simple, source, view, json_text):
     display = simple.Show(source, view)
     display.Representation = "Ellipsoidal Gaussian Volume"
