@@ -20,11 +20,6 @@ int vtkEllipsoidalGaussianVolumeBlocks::GetNumberOfBlocks() const
   return this->Counts[0] * this->Counts[1] * this->Counts[2];
 }
 
-bool vtkEllipsoidalGaussianVolumeBlocks::IsActive(int block) const
-{
-  return this->GetExtinction(block) * this->BlockDiagonal > this->RayDepth;
-}
-
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeBlocks::Update(
   vtkImageData* input, vtkDataArray* scalars, bool twoFields, const int components[2])
@@ -193,10 +188,8 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
 void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
   const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth)
 {
-  this->RayDepth = rayDepth;
   this->ActiveBlocks = 0;
   this->EmptyBlocks = 0;
-  this->DroppedListEntries = 0;
   this->ListEntries = 0;
   const int nb = this->GetNumberOfBlocks();
   const int count = std::min(static_cast<int>(gaussians.size()), MaximumListFunctions);
@@ -242,22 +235,16 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
     }
     std::sort(order.begin(), order.end(), [&](int a, int b) { return bounds[a] < bounds[b]; });
     double dropped = 0.0;
-    int droppedEntries = 0;
     unsigned int* list = &this->Lists[2 * static_cast<size_t>(block)];
     for (int j : order)
     {
       if ((dropped + bounds[j]) * this->BlockDiagonal <= listDepth)
       {
         dropped += bounds[j];
-        ++droppedEntries;
         continue;
       }
       list[j / 32] |= 1u << (j % 32);
       ++this->ListEntries;
-    }
-    if (list[0] | list[1])
-    {
-      this->DroppedListEntries += droppedEntries; // an empty list drops every ETF
     }
     texel[1] = dropped > 0.0
       ? std::nextafter(static_cast<float>(dropped), std::numeric_limits<float>::max())

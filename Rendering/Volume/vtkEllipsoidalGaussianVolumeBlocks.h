@@ -83,15 +83,11 @@ public:
   {
     return this->Lists[2 * static_cast<std::size_t>(block) + word];
   }
-  /** Entries dropped from the non-empty lists (an empty list drops every ETF and is not counted). */
-  vtkIdType GetNumberOfDroppedListEntries() const { return this->DroppedListEntries; }
   /** Entries kept in all lists (the ETF evaluations per sample, summed over blocks). */
   vtkIdType GetNumberOfListEntries() const { return this->ListEntries; }
   /** The lists as bytes for an RGBA8 texture of (2 nx, ny, nz) texels: texel
    * (2 i + w, j, k) holds word w of block (i, j, k), least significant byte in R. */
   const std::vector<unsigned char>& GetListTexels() const { return this->ListTexels; }
-  /** World diagonal of one block (the chord length of the bound). */
-  double GetBlockDiagonal() const { return this->BlockDiagonal; }
 
   int GetBlockSize() const { return this->BlockSize; }
   void GetBlockCounts(int counts[3]) const;
@@ -111,7 +107,6 @@ public:
   const std::vector<float>& GetExtinctionTexels() const { return this->ExtinctionTexels; }
   /** Feature box of a block: (min0, max0, min1, max1). */
   const float* GetBox(int block) const { return &this->Boxes[4 * block]; }
-  bool IsActive(int block) const;
 
 private:
   void ComputeBoxes(vtkImageData* input, vtkDataArray* scalars, bool twoFields);
@@ -129,12 +124,10 @@ private:
   double BlockDiagonal = 0.0;
   int ActiveBlocks = 0;
   int EmptyBlocks = 0;
-  double RayDepth = 0.0;
   std::vector<float> Boxes;
   std::vector<float> ExtinctionTexels;
   std::vector<unsigned int> Lists;
   std::vector<unsigned char> ListTexels;
-  vtkIdType DroppedListEntries = 0;
   vtkIdType ListEntries = 0;
 };
 

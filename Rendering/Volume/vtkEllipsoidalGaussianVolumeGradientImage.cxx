@@ -9,7 +9,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
-#include "vtkTimerLog.h"
 
 #include <atomic>
 #include <cmath>
@@ -62,8 +61,6 @@ bool vtkEllipsoidalGaussianVolumeGradientImage::Update(
   {
     return false;
   }
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   this->Release();
   int dims[3];
   input->GetDimensions(dims);
@@ -125,8 +122,6 @@ bool vtkEllipsoidalGaussianVolumeGradientImage::Update(
   this->BuiltInputMTime = input->GetMTime();
   this->BuiltComponent = component;
   ++this->Computations;
-  timer->StopTimer();
-  this->LastComputeSeconds = timer->GetElapsedTime();
   return true;
 }
 

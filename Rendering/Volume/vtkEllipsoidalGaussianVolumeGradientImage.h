@@ -54,8 +54,6 @@ public:
   int GetNumberOfComputations() const { return this->Computations; }
   /** Non-finite values of the component read at the last computation. */
   vtkIdType GetNumberOfNonFiniteValues() const { return this->NonFiniteValues; }
-  /** Seconds the last computation took. */
-  double GetLastComputeSeconds() const { return this->LastComputeSeconds; }
   /** Drop the image (its memory) until the next Update. */
   void Release();
   /**
@@ -75,7 +73,6 @@ private:
   int BuiltComponent = -1;
   int Computations = 0;
   vtkIdType NonFiniteValues = 0;
-  double LastComputeSeconds = 0.0;
 };
 
 #endif

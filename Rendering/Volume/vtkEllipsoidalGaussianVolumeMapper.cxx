@@ -200,6 +200,12 @@ const char* vtkEllipsoidalGaussianVolumeMapper::GetGradientMagnitudeSourceAsStri
 }
 
 //------------------------------------------------------------------------------
+int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfGradientComputations()
+{
+  return this->Impl->Gradient.GetNumberOfComputations();
+}
+
+//------------------------------------------------------------------------------
 vtkImageData* vtkEllipsoidalGaussianVolumeMapper::GetUploadedGradientImage()
 {
   return this->Impl->Gradient.GetImage();
@@ -335,10 +341,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
   if (impl.Uploaded)
   {
     std::string gradientError;
-    if (impl.Gradient.Update(input, scalars, components[0], gradientError) && gradientError.empty())
-    {
-      ++this->NumberOfGradientComputations;
-    }
+    impl.Gradient.Update(input, scalars, components[0], gradientError);
     if (!impl.Gradient.GetArray())
     {
       vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
@@ -632,6 +635,15 @@ void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded
   vtkDataArray* rendered = vtkAbstractMapper::GetScalars(copy, this->ScalarMode,
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   bool substituted = uploaded && this->Impl->Gradient.Substitute(copy, rendered);
+  if (substituted &&
+    vtkAbstractMapper::GetScalars(copy, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
+      this->ArrayName, cellFlag) != this->Impl->Gradient.GetArray())
+  {
+    // E.g. an unnamed array that is not the active scalars: the copy kept it.
+    vtkErrorMacro(<< "UPLOADED: the rendered array could not be replaced by the (value, |grad|) "
+                     "array (name the array or make it the active scalars); rendering its values "
+                     "as they are.");
+  }
   if (!uploaded && rendered && this->GetInput() &&
     rendered != vtkAbstractMapper::GetScalars(this->GetInput(), this->ScalarMode,
                   this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag))
@@ -714,7 +726,7 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "GradientMagnitudeSource: " << this->GetGradientMagnitudeSourceAsString()
      << "\n";
-  os << indent << "NumberOfGradientComputations: " << this->NumberOfGradientComputations << "\n";
+  os << indent << "NumberOfGradientComputations: " << this->Impl->Gradient.GetNumberOfComputations() << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
   vtkEllipsoidalGaussianVolumeBlocks& blocks = impl.Skipping.GetBlocks();
   os << indent << "BlockListEntries: " << blocks.GetNumberOfListEntries() << "\n";
@@ -729,7 +741,7 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "BlockCounts: " << counts[0] << " " << counts[1] << " " << counts[2] << "\n";
   os << indent << "ActiveBlocks: " << blocks.GetNumberOfActiveBlocks() << "\n";
   os << indent << "EmptyBlocks: " << blocks.GetNumberOfEmptyBlocks() << "\n";
-  os << indent << "NonFiniteValues: " << blocks.GetNumberOfNonFiniteValues() << "\n";
+  os << indent << "NonFiniteValues: " << this->GetNumberOfNonFiniteValues() << "\n";
   os << indent << "UniformComponents: " << impl.UniformComponents << " (GL limit "
      << impl.UniformLimit << ")\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";

@@ -273,7 +273,7 @@ public:
   /** "OnTheFly" or "Uploaded". */
   const char* GetGradientMagnitudeSourceAsString();
   /** Computations of the voxel gradient magnitudes (UPLOADED), one per input change. For tests. */
-  vtkGetMacro(NumberOfGradientComputations, int);
+  int GetNumberOfGradientComputations();
   /**
    * The (value, |grad|) image of the last UPLOADED render (null before one,
    * or after ON_THE_FLY renders, which release it). For tests.
@@ -368,7 +368,6 @@ protected:
   int NumberOfRenders = 0;
   int NumberOfInputScans = 0;
   int GradientMagnitudeSource = ON_THE_FLY;
-  int NumberOfGradientComputations = 0;
 
 private:
   vtkEllipsoidalGaussianVolumeMapper(const vtkEllipsoidalGaussianVolumeMapper&) = delete;
