@@ -184,8 +184,8 @@ void TestPipeline(const int whole[6], int splitAxis)
   etf_test::Check(OnEveryRank(sameFit), "pipeline ETF set equals serial within 1e-9 on every rank");
 }
 
-// The whole volume with a "density" array; points outside nonGhost flagged DUPLICATEPOINT.
-vtkSmartPointer<vtkImageData> Volume(const int whole[6], const int extent[6], const int nonGhost[6], bool ghostArray)
+// The points of extent with a "density" array; points outside nonGhost flagged DUPLICATEPOINT.
+vtkSmartPointer<vtkImageData> Volume(const int extent[6], const int nonGhost[6], bool ghostArray)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetExtent(const_cast<int*>(extent));
@@ -214,7 +214,6 @@ vtkSmartPointer<vtkImageData> Volume(const int whole[6], const int extent[6], co
   {
     image->GetPointData()->AddArray(ghosts);
   }
-  (void)whole;
   return image;
 }
 
@@ -237,13 +236,13 @@ vtkSmartPointer<vtkImageData> HandPiece()
   std::copy(piece, piece + 6, ghosted);
   ghosted[0] = std::max(piece[0] - 1, Whole[0]);
   ghosted[1] = std::min(piece[1] + 1, Whole[1]);
-  return Volume(Whole, ghosted, piece, true);
+  return Volume(ghosted, piece, true);
 }
 
 std::vector<double> SerialCounts(bool fixedRange)
 {
   vtkNew<vtkETFFeatureHistogram> serial;
-  serial->SetInputData(Volume(Whole, Whole, Whole, false));
+  serial->SetInputData(Volume(Whole, Whole, false));
   serial->SetNumberOfBins(40, 30);
   if (fixedRange)
   {
@@ -256,7 +255,7 @@ std::vector<double> SerialCounts(bool fixedRange)
 void TestReplicatedInput()
 {
   vtkNew<vtkPETFFeatureHistogram> parallel;
-  parallel->SetInputData(Volume(Whole, Whole, Whole, false)); // the whole volume on every rank
+  parallel->SetInputData(Volume(Whole, Whole, false)); // the whole volume on every rank
   parallel->SetNumberOfBins(40, 30);
   parallel->Update();
   const std::vector<double> counts = Counts(parallel->GetOutput());
@@ -289,7 +288,7 @@ void TestHandPieces()
 void TestHandPiecesFit()
 {
   vtkNew<vtkGMMHistogramFilter> serial;
-  serial->SetInputData(Volume(Whole, Whole, Whole, false));
+  serial->SetInputData(Volume(Whole, Whole, false));
   ConfigureFit(serial);
   serial->Update();
   vtkNew<vtkTrivialProducer> producer;
@@ -337,7 +336,7 @@ void TestErrorOnOneRank()
     const bool failed = messages->GetErrors() == 1 && executive->GetErrors() == 1 && parallel->GetOutput()->GetNumberOfPoints() == 0 &&
       parallel->GetSamplesOutput()->GetNumberOfRows() == 0;
     const bool told = Rank == bad ? messages->LastContains(kind == 0 ? "density" : "vtkGhostType")
-                                  : (Rank == bad || messages->LastContains("another piece"));
+                                  : messages->LastContains("another piece");
     std::cout << "rank " << Rank << " error case " << kind << ": " << messages->GetErrors() << " error(s), last: "
               << messages->GetLast().substr(messages->GetLast().find("): ") == std::string::npos ? 0 : messages->GetLast().find("): ") + 3);
     etf_test::Check(OnEveryRank(failed), "an error on one rank: one error and empty outputs on every rank", kind);

@@ -140,6 +140,13 @@ int main(int argc, char* argv[])
       {
         ETF_CHECK(difference > 0.0); // and the leaps removed something (within the bound)
       }
+      else
+      {
+        // Blocks no drawn ETF reaches (kappa_b = 0) are always leapt: the
+        // equality above is one with leaps, not one of two unskipped renders.
+        std::printf("Engine, %s: %d empty blocks\n", name, mapper->GetNumberOfEmptyBlocks());
+        ETF_CHECK(mapper->GetNumberOfEmptyBlocks() > 0);
+      }
     }
   }
   window->RemoveRenderer(view.Renderer);
