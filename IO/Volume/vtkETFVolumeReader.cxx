@@ -26,6 +26,28 @@ vtkStandardNewMacro(vtkETFVolumeReader);
 
 namespace
 {
+// vtkNrrdReader, never replaced through the object factory. VTK's
+// IOMPIImage module registers vtkPNrrdReader as the factory's vtkNrrdReader
+// as soon as it is loaded (Python's `import vtkmodules.all` loads it), and in
+// VTK 9.1 that reader fails on every file unless an MPI controller exists
+// ("No MPI Controller available"). The factory looks overrides up by class
+// name, and this name has none.
+class etfSerialNrrdReader : public vtkNrrdReader
+{
+public:
+  static etfSerialNrrdReader* New();
+  vtkTypeMacro(etfSerialNrrdReader, vtkNrrdReader);
+
+protected:
+  etfSerialNrrdReader() = default;
+  ~etfSerialNrrdReader() override = default;
+
+private:
+  etfSerialNrrdReader(const etfSerialNrrdReader&) = delete;
+  void operator=(const etfSerialNrrdReader&) = delete;
+};
+vtkStandardNewMacro(etfSerialNrrdReader);
+
 // The one list of the extensions this reader knows (lower case) and the
 // format each selects; the usage texts and error messages are made from it.
 struct Extension
@@ -138,7 +160,7 @@ bool vtkETFVolumeReader::ReadVolume()
   vtkXMLReader* observeParser = nullptr; // its XML parser reports on its own
   if (kind == "NRRD")
   {
-    auto r = vtkSmartPointer<vtkNrrdReader>::New();
+    auto r = vtkSmartPointer<etfSerialNrrdReader>::New();
     r->SetFileName(this->FileName);
     reader = r;
   }

@@ -1,0 +1,1 @@
+vtketf_add_python_tests()
