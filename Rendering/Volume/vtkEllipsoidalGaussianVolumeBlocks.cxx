@@ -186,14 +186,24 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeBoxes(
 
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
-  const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth)
+  const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth, bool lists)
 {
   this->ActiveBlocks = 0;
   this->EmptyBlocks = 0;
   this->ListEntries = 0;
   const int nb = this->GetNumberOfBlocks();
   const int count = std::min(static_cast<int>(gaussians.size()), MaximumListFunctions);
-  this->Lists.assign(2 * static_cast<size_t>(nb), 0u);
+  this->ListsBuilt = lists;
+  this->ListBuilds += lists ? 1 : 0;
+  if (lists)
+  {
+    this->Lists.assign(2 * static_cast<size_t>(nb), 0u);
+  }
+  else
+  {
+    this->Lists.clear();
+    this->Lists.shrink_to_fit();
+  }
   this->ExtinctionTexels.assign(2 * static_cast<size_t>(nb), 0.0f);
   std::vector<double> bounds(count);
   std::vector<int> order(count);
@@ -227,6 +237,10 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
     {
       ++this->ActiveBlocks;
     }
+    if (!lists)
+    {
+      continue; // no list: nothing dropped (texel[1] stays 0)
+    }
     // The list: drop the smallest bounds while their sum over the block's
     // diagonal stays within listDepth.
     for (int j = 0; j < count; ++j)
@@ -249,23 +263,5 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
     texel[1] = dropped > 0.0
       ? std::nextafter(static_cast<float>(dropped), std::numeric_limits<float>::max())
       : 0.0f;
-  }
-
-  // RGBA8 texels, two per block along x.
-  const int nx = this->Counts[0];
-  this->ListTexels.assign(8 * static_cast<size_t>(nb), 0);
-  for (int block = 0; block < nb; ++block)
-  {
-    const int i = block % nx;
-    const int rest = block / nx; // j + ny k
-    for (int w = 0; w < 2; ++w)
-    {
-      const size_t texel = 2 * static_cast<size_t>(i) + w + 2 * static_cast<size_t>(nx) * rest;
-      const unsigned int word = this->Lists[2 * static_cast<size_t>(block) + w];
-      for (int byte = 0; byte < 4; ++byte)
-      {
-        this->ListTexels[4 * texel + byte] = static_cast<unsigned char>((word >> (8 * byte)) & 0xffu);
-      }
-    }
   }
 }

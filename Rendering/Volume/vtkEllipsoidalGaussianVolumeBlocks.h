@@ -29,7 +29,9 @@
  * more than the budget, wherever the budget goes. A block with kappa_b = 0 is
  * always leapt. GetExtinctionTexels() holds the bounds for the shader.
  *
- * The same pass gives each block its list of ETFs (a mask of 64 bits, two
+ * With lists on (the lists argument of ComputeActiveFlags; off, the pass
+ * builds none and HasLists() is false), the same pass gives each block its
+ * list of ETFs (a mask of 64 bits, two
  * words): the ETFs with the smallest bounds tau_j diag max_{box} g_j (diag
  * the block's world diagonal, the longest chord through it) are dropped from
  * it while the sum of the dropped bounds stays at or below the list depth
@@ -71,23 +73,30 @@ public:
    * Set the blocks' extinction bounds and ETF lists for these Gaussians.
    * rayDepth is the per-ray budget (a block is counted active when kappa_b
    * diag exceeds it); listDepth the most bound (tau_j diag max g_j summed)
-   * a list may drop.
+   * a list may drop. The lists (a sort per block) are built only when
+   * lists; without them HasLists() is false and each block's dropped
+   * extinction is 0.
    */
   void ComputeActiveFlags(
-    const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth);
+    const std::vector<Gaussian>& gaussians, double rayDepth, double listDepth, bool lists);
 
   /** The most Gaussians a list holds (two 32-bit words). */
   static constexpr int MaximumListFunctions = 64;
-  /** Word w (0: Gaussians 0-31, 1: 32-63) of the block's list: bit j set = Gaussian 32 w + j kept. */
+  /** Whether the last ComputeActiveFlags built the lists. */
+  bool HasLists() const { return this->ListsBuilt; }
+  /** Times ComputeActiveFlags built the lists (a cost counter for tests). */
+  int GetNumberOfListBuilds() const { return this->ListBuilds; }
+  /** Word w (0: Gaussians 0-31, 1: 32-63) of the block's list: bit j set = Gaussian 32 w + j kept (HasLists() only). */
   unsigned int GetListWord(int block, int word) const
   {
     return this->Lists[2 * static_cast<std::size_t>(block) + word];
   }
   /** Entries kept in all lists (the ETF evaluations per sample, summed over blocks). */
   vtkIdType GetNumberOfListEntries() const { return this->ListEntries; }
-  /** The lists as bytes for an RGBA8 texture of (2 nx, ny, nz) texels: texel
-   * (2 i + w, j, k) holds word w of block (i, j, k), least significant byte in R. */
-  const std::vector<unsigned char>& GetListTexels() const { return this->ListTexels; }
+  /** The lists, two words per block, x fastest: as the bytes of an RGBA8
+   * texture of (2 nx, ny, nz) texels, texel (2 i + w, j, k) is word w of
+   * block (i, j, k), its least significant byte in R on a little-endian host. */
+  const std::vector<unsigned int>& GetLists() const { return this->Lists; }
 
   int GetBlockSize() const { return this->BlockSize; }
   void GetBlockCounts(int counts[3]) const;
@@ -127,8 +136,9 @@ private:
   std::vector<float> Boxes;
   std::vector<float> ExtinctionTexels;
   std::vector<unsigned int> Lists;
-  std::vector<unsigned char> ListTexels;
   vtkIdType ListEntries = 0;
+  bool ListsBuilt = false;
+  int ListBuilds = 0;
 };
 
 #endif

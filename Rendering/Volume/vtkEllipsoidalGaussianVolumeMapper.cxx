@@ -683,10 +683,11 @@ unsigned int vtkEllipsoidalGaussianVolumeMapper::GetBlockListWord(int block, int
 {
   const vtkEllipsoidalGaussianVolumeSkipping& skipping = this->Impl->Skipping;
   if (block < 0 || block >= skipping.GetBlocks().GetNumberOfBlocks() || word < 0 || word > 1 ||
-    !skipping.GetFlagsValid())
+    !skipping.GetFlagsValid() || !skipping.GetBlocks().HasLists())
   {
     vtkErrorMacro(<< "GetBlockListWord: no block " << block << ", word " << word
-                  << " at the last block update.");
+                  << " at the last block update (lists are built only while "
+                     "BlockFunctionLists and EmptySpaceSkipping are on).");
     return 0;
   }
   return skipping.GetBlocks().GetListWord(block, word);

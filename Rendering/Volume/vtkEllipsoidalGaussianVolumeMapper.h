@@ -224,7 +224,9 @@ public:
   /**
    * Entries in all blocks' lists at the last block update (ETF evaluations
    * per sample summed over the blocks; the blocks with a non-empty list
-   * times the drawn ETFs without lists).
+   * times the drawn ETFs without lists). Lists are built only while they
+   * are used (BlockFunctionLists and EmptySpaceSkipping on): 0 otherwise,
+   * and turning them on builds them at the next render (a block update).
    */
   vtkIdType GetNumberOfBlockListEntries();
   /** Word w (0 or 1) of the ETF mask of a block at the last block update (bit j: rendered ETF 32 w + j). */

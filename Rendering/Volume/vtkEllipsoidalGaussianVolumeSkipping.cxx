@@ -1,5 +1,6 @@
 #include "vtkEllipsoidalGaussianVolumeSkipping.h"
 
+#include "vtkEndian.h" // For VTK_WORDS_BIGENDIAN
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderer.h"
@@ -39,7 +40,9 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
 {
   std::string error;
   bool updated = false;
-  if (!this->FlagsValid || functions != this->LastFlagged)
+  // Lists are built only while they are on: turning them on rebuilds the flags.
+  if (!this->FlagsValid || functions != this->LastFlagged ||
+    (lists && !this->Blocks.HasLists()))
   {
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
@@ -53,8 +56,8 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
     // drop a uniform share of it per block (a ray crosses fewer blocks than
     // nx + ny + nz), and the shader charges that too.
     const int* counts = this->Blocks.GetBlockCounts();
-    this->Blocks.ComputeActiveFlags(
-      gaussians, opticalDepth, opticalDepth / std::max(1, counts[0] + counts[1] + counts[2]));
+    this->Blocks.ComputeActiveFlags(gaussians, opticalDepth,
+      opticalDepth / std::max(1, counts[0] + counts[1] + counts[2]), lists);
     this->LastFlagged = functions;
     this->FlagsValid = true;
     this->ListsUploaded = false;
@@ -104,9 +107,21 @@ bool vtkEllipsoidalGaussianVolumeSkipping::UploadLists(vtkRenderer* ren, std::st
   }
   vtkTextureObject* texture = PrepareTexture(this->ListTexture, window);
   const int* counts = this->Blocks.GetBlockCounts();
-  const std::vector<unsigned char>& texels = this->Blocks.GetListTexels();
+  // Word w of block (i, j, k) is texel (2 i + w, j, k): the words in their
+  // order are the texels, and on a little-endian host each word's bytes are
+  // its texel's RGBA (least significant in R) as they are.
+#ifdef VTK_WORDS_BIGENDIAN
+  std::vector<unsigned int> words(this->Blocks.GetLists());
+  for (unsigned int& word : words)
+  {
+    word = ((word & 0xffu) << 24) | ((word & 0xff00u) << 8) | ((word >> 8) & 0xff00u) |
+      (word >> 24);
+  }
+#else
+  const std::vector<unsigned int>& words = this->Blocks.GetLists();
+#endif
   if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
-        const_cast<unsigned char*>(texels.data())))
+        const_cast<unsigned int*>(words.data())))
   {
     error = "Cannot upload the block ETF lists (" + std::to_string(2 * counts[0]) + " x " +
       std::to_string(counts[1]) + " x " + std::to_string(counts[2]) + " RGBA8 texels).";

@@ -12,6 +12,10 @@
 //   shows in the next frame (green over A, the same image as a fresh
 //   lists-off render within TOLERANCE), with no shader build, no volume
 //   upload and one block update; turning lists on/off rebuilds once each;
+// - lists are built only while on: with skipping on and lists off, a render
+//   and an ETF edit build none (0 list entries); turning lists on builds
+//   them at the next render (one block update, entries > 0) and that image
+//   is within TOLERANCE of skipping off;
 // - the full Engine (Data/engine_ct.nhdr) with vtkGMMHistogramFilter's default
 //   suggestions and with a narrow ETF (1 histogram bin along the value axis):
 //   lists on == skipping on without lists == skipping off within TOLERANCE
@@ -188,6 +192,45 @@ void RampEdit()
   ETF_CHECK(movedDifference <= Tolerance);
 }
 
+// Lists off (the default): neither a render nor an ETF edit builds lists;
+// turning them on builds them at the next render.
+void ListsOnlyWhenOn()
+{
+  auto image = etf_test::MakeVolume(etf_test::TwoSpheres);
+  etf_test::Scene scene(image, 0.5);
+  scene.AddSphereFunctions();
+  scene.Mapper->EmptySpaceSkippingOn();
+  scene.Mapper->BlockFunctionListsOff();
+  scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfActiveBlocks() > 0);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockListEntries() == 0);
+  const int blockUpdates = scene.Mapper->GetNumberOfBlockUpdates();
+  scene.Functions->Translate(1, 2.0, 0.0);
+  scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 1);
+  std::printf("lists off: %lld list entries after a render and an edit (0 expected)\n",
+    static_cast<long long>(scene.Mapper->GetNumberOfBlockListEntries()));
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockListEntries() == 0);
+
+  scene.Mapper->EmptySpaceSkippingOff();
+  const std::vector<float> exact = scene.Render();
+  scene.Mapper->EmptySpaceSkippingOn();
+  scene.Mapper->BlockFunctionListsOn();
+  const int updatesBeforeOn = scene.Mapper->GetNumberOfBlockUpdates();
+  const std::vector<float> listed = scene.Render();
+  const int active = scene.Mapper->GetNumberOfActiveBlocks();
+  const vtkIdType entries = scene.Mapper->GetNumberOfBlockListEntries();
+  const double difference = etf_test::MaxDifference(listed, exact);
+  std::printf("lists turned on: %d block update(s), %lld list entries for %d active blocks, "
+              "vs skipping off max %.5f\n",
+    scene.Mapper->GetNumberOfBlockUpdates() - updatesBeforeOn, static_cast<long long>(entries),
+    active, difference);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == updatesBeforeOn + 1);
+  ETF_CHECK(entries >= active && active > 0);
+  ETF_CHECK(difference <= Tolerance);
+  ETF_CHECK(etf_test::MaxAlpha(listed) > 0.5);
+}
+
 // The full Engine: lists on against skipping off, one oblique view.
 void EngineScene(const std::string& dataDir)
 {
@@ -286,6 +329,7 @@ int main(int argc, char* argv[])
 {
   SyntheticScene();
   RampEdit();
+  ListsOnlyWhenOn();
   EngineScene(etf_test::Argument(argc, argv, "-D", "Data"));
   return ETF_TEST_RESULT();
 }
