@@ -194,7 +194,6 @@ void vtkEllipsoidalGaussianVolumeBlocks::ComputeActiveFlags(
   const int nb = this->GetNumberOfBlocks();
   const int count = std::min(static_cast<int>(gaussians.size()), MaximumListFunctions);
   this->ListsBuilt = lists;
-  this->ListBuilds += lists ? 1 : 0;
   if (lists)
   {
     this->Lists.assign(2 * static_cast<size_t>(nb), 0u);

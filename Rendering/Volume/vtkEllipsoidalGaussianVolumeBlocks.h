@@ -84,8 +84,6 @@ public:
   static constexpr int MaximumListFunctions = 64;
   /** Whether the last ComputeActiveFlags built the lists. */
   bool HasLists() const { return this->ListsBuilt; }
-  /** Times ComputeActiveFlags built the lists (a cost counter for tests). */
-  int GetNumberOfListBuilds() const { return this->ListBuilds; }
   /** Word w (0: Gaussians 0-31, 1: 32-63) of the block's list: bit j set = Gaussian 32 w + j kept (HasLists() only). */
   unsigned int GetListWord(int block, int word) const
   {
@@ -138,7 +136,6 @@ private:
   std::vector<unsigned int> Lists;
   vtkIdType ListEntries = 0;
   bool ListsBuilt = false;
-  int ListBuilds = 0;
 };
 
 #endif

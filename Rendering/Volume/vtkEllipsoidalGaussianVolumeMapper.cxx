@@ -559,7 +559,11 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
   for (const std::string& uploadError : uploadErrors)
   {
-    vtkErrorMacro(<< uploadError);
+    vtkErrorMacro(<< "Cannot render: " << uploadError);
+  }
+  if (!impl.Skipping.Uploaded(this->EmptySpaceSkipping, this->UsesBlockLists()))
+  {
+    return false; // the shader would read a texture that is not there
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),

@@ -7,6 +7,7 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUniforms.h"
+#include "vtk_glew.h" // For glGetError
 
 #include <algorithm>
 
@@ -27,6 +28,26 @@ vtkTextureObject* PrepareTexture(
   texture->SetWrapT(vtkTextureObject::ClampToEdge);
   texture->SetWrapR(vtkTextureObject::ClampToEdge);
   return texture;
+}
+
+// vtkTextureObject::Create3DFromRaw reports a failed glTexImage3D (e.g.
+// GL_INVALID_VALUE for a texture over GL_MAX_3D_TEXTURE_SIZE, or
+// GL_OUT_OF_MEMORY) only in a debug build of VTK: check the GL errors here.
+void ClearGLErrors()
+{
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
+  {
+  }
+}
+
+bool NoGLError()
+{
+  bool none = true;
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
+  {
+    none = false;
+  }
+  return none;
 }
 } // namespace
 
@@ -62,23 +83,22 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
     this->FlagsValid = true;
     this->ListsUploaded = false;
     this->ExtinctionUploaded = false;
-    if (lists && !this->UploadLists(ren, error) && !error.empty())
+    // The lists' upload is part of the update's time (one try a render).
+    if (lists)
     {
-      errors.push_back(error);
+      this->TryUploadLists(ren, errors);
     }
     timer->StopTimer();
     this->LastUpdateSeconds = timer->GetElapsedTime();
     updated = true;
   }
-  if (lists && !this->ListsUploaded)
+  else if (lists && !this->ListsUploaded)
   {
-    // lists turned on after the last flag update
-    if (!this->UploadLists(ren, error) && !error.empty())
-    {
-      errors.push_back(error);
-    }
+    // Flags kept, lists not on the GPU: a failed upload of an earlier render,
+    // or released graphics resources. One try a render.
+    this->TryUploadLists(ren, errors);
   }
-  if (!lists)
+  if (!lists || !this->ListsUploaded)
   {
     vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockMasks" });
   }
@@ -89,11 +109,28 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
       errors.push_back(error);
     }
   }
-  if (!skipping)
+  if (!skipping || !this->ExtinctionUploaded)
   {
     vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockExtinction" });
   }
   return updated;
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeSkipping::TryUploadLists(
+  vtkRenderer* ren, std::vector<std::string>& errors)
+{
+  std::string error;
+  if (!this->UploadLists(ren, error) && !error.empty())
+  {
+    errors.push_back(error);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::Uploaded(bool skipping, bool lists) const
+{
+  return (!skipping || this->ExtinctionUploaded) && (!lists || this->ListsUploaded);
 }
 
 //------------------------------------------------------------------------------
@@ -120,11 +157,14 @@ bool vtkEllipsoidalGaussianVolumeSkipping::UploadLists(vtkRenderer* ren, std::st
 #else
   const std::vector<unsigned int>& words = this->Blocks.GetLists();
 #endif
+  ClearGLErrors();
   if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
-        const_cast<unsigned int*>(words.data())))
+        const_cast<unsigned int*>(words.data())) ||
+    !NoGLError())
   {
-    error = "Cannot upload the block ETF lists (" + std::to_string(2 * counts[0]) + " x " +
-      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) + " RGBA8 texels).";
+    error = "the block ETF lists (" + std::to_string(2 * counts[0]) + " x " +
+      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) +
+      " RGBA8 texels) did not upload (over GL_MAX_3D_TEXTURE_SIZE, or out of GPU memory).";
     return false;
   }
   this->ListsUploaded = true;
@@ -143,11 +183,14 @@ bool vtkEllipsoidalGaussianVolumeSkipping::UploadExtinction(vtkRenderer* ren, st
   vtkTextureObject* texture = PrepareTexture(this->ExtinctionTexture, window);
   const int* counts = this->Blocks.GetBlockCounts();
   const std::vector<float>& texels = this->Blocks.GetExtinctionTexels();
+  ClearGLErrors();
   if (!texture->Create3DFromRaw(
-        counts[0], counts[1], counts[2], 2, VTK_FLOAT, const_cast<float*>(texels.data())))
+        counts[0], counts[1], counts[2], 2, VTK_FLOAT, const_cast<float*>(texels.data())) ||
+    !NoGLError())
   {
-    error = "Cannot upload the block extinction bounds (" + std::to_string(counts[0]) + " x " +
-      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) + " RG32F texels).";
+    error = "the block extinction bounds (" + std::to_string(counts[0]) + " x " +
+      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) +
+      " RG32F texels) did not upload (over GL_MAX_3D_TEXTURE_SIZE, or out of GPU memory).";
     return false;
   }
   this->ExtinctionUploaded = true;
@@ -161,7 +204,8 @@ void vtkEllipsoidalGaussianVolumeSkipping::Bind(vtkUniforms* uniforms, bool skip
   // samplers as the int custom uniforms etf_blockMasks and
   // etf_blockExtinction, which VTK sets on every frame (see
   // vtkEllipsoidalGaussianVolumeShader).
-  this->BoundLists = lists ? this->ListTexture.Get() : nullptr;
+  // Only what uploaded (Update() drops the uniform of the others).
+  this->BoundLists = lists && this->ListsUploaded ? this->ListTexture.Get() : nullptr;
   this->BoundExtinction =
     skipping && this->ExtinctionUploaded ? this->ExtinctionTexture.Get() : nullptr;
   if (this->BoundLists)

@@ -48,17 +48,24 @@ public:
    * this render reads: the lists when lists, the extinction bounds when
    * skipping; a texture not read is dropped from uniforms. True when the
    * flags were recomputed (a block update, which took
-   * GetLastUpdateSeconds()). Upload failures are appended to errors.
+   * GetLastUpdateSeconds()). Each texture this render reads and that is
+   * not on the GPU is uploaded once (a failure is retried at the next
+   * render, not in this one) and its failure appended to errors: one error
+   * per failed texture per render. The uniform of a texture that did not
+   * upload is dropped.
    */
   bool Update(vtkRenderer* ren, vtkUniforms* uniforms,
     const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
     bool lists, std::vector<std::string>& errors);
+  /** Whether the textures the render reads (per skipping, lists) are on the GPU. */
+  bool Uploaded(bool skipping, bool lists) const;
   /** Seconds of the last flag update (the flags and the lists' upload). */
   double GetLastUpdateSeconds() const { return this->LastUpdateSeconds; }
 
   /**
-   * Activate the textures the render reads (the lists when lists, the
-   * extinction bounds when skipping and uploaded) and give their units to
+   * Activate the textures the render reads that uploaded (the lists when
+   * lists, the extinction bounds when skipping; never one whose upload
+   * failed) and give their units to
    * the samplers etf_blockMasks and etf_blockExtinction of uniforms.
    */
   void Bind(vtkUniforms* uniforms, bool skipping, bool lists);
@@ -71,6 +78,7 @@ private:
   // False (with an error, none without a GL window) when not uploaded.
   bool UploadLists(vtkRenderer* ren, std::string& error);
   bool UploadExtinction(vtkRenderer* ren, std::string& error);
+  void TryUploadLists(vtkRenderer* ren, std::vector<std::string>& errors);
 
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;

@@ -16,6 +16,10 @@
 //   and an ETF edit build none (0 list entries); turning lists on builds
 //   them at the next render (one block update, entries > 0) and that image
 //   is within TOLERANCE of skipping off;
+// - a list texture that cannot upload (2 nx texels over the GL's
+//   GL_MAX_3D_TEXTURE_SIZE, nx within it) gives one error per render, the
+//   render draws nothing and binds no list texture (no etf_blockMasks
+//   uniform); with a fitting input the next render draws again;
 // - the full Engine (Data/engine_ct.nhdr) with vtkGMMHistogramFilter's default
 //   suggestions and with a narrow ETF (1 histogram bin along the value axis):
 //   lists on == skipping on without lists == skipping off within TOLERANCE
@@ -26,7 +30,14 @@
 #include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
 
+#include "etfMessageObserver.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkShaderProperty.h"
+#include "vtkUniforms.h"
+#include "vtk_glew.h" // For GL_MAX_3D_TEXTURE_SIZE
 
 #include <cstdio>
 #include <string>
@@ -231,6 +242,56 @@ void ListsOnlyWhenOn()
   ETF_CHECK(etf_test::MaxAlpha(listed) > 0.5);
 }
 
+// A failed list upload: one error a render, nothing bound, nothing drawn.
+void ListUploadFailure()
+{
+  auto small = etf_test::MakeVolume(etf_test::TwoSpheres);
+  etf_test::Scene scene(small, 0.5);
+  scene.AddSphereFunctions();
+  scene.Mapper->BlockFunctionListsOn();
+  scene.Render();
+  int maximum = 0;
+  vtkOpenGLRenderWindow::SafeDownCast(scene.Window)
+    ->GetState()
+    ->vtkglGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maximum);
+  // nx blocks of 8 voxels along x, one along y and z: the extinction
+  // texture (nx wide) fits, the list texture (2 nx wide) does not.
+  const int nx = maximum / 2 + 1;
+  if (maximum <= 0 || nx > 32768)
+  {
+    std::printf("list upload failure: GL_MAX_3D_TEXTURE_SIZE %d, not tested\n", maximum);
+    return;
+  }
+  vtkNew<vtkImageData> wide;
+  wide->SetDimensions(8 * nx + 1, 9, 9);
+  wide->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* values = static_cast<unsigned char*>(wide->GetScalarPointer());
+  std::fill(values, values + wide->GetNumberOfPoints(), static_cast<unsigned char>(100));
+  vtkNew<etf_test::MessageObserver> messages;
+  messages->Observe(scene.Mapper);
+  scene.Mapper->SetInputData(wide);
+  vtkUniforms* uniforms = scene.Volume->GetShaderProperty()->GetFragmentCustomUniforms();
+  int unit = -1;
+  int renders = scene.Mapper->GetNumberOfRenders();
+  for (int frame = 1; frame <= 2; ++frame)
+  {
+    scene.Render();
+    std::printf("list upload failure (%d x 1 x 1 blocks, GL 3D limit %d), frame %d: %d "
+                "error(s): %s",
+      nx, maximum, frame, messages->GetErrors(), etf_test::MessageText(messages->GetLast()).c_str());
+    ETF_CHECK(messages->GetErrors() == frame);
+    ETF_CHECK(messages->LastContains("the block ETF lists ("));
+    ETF_CHECK(!uniforms->GetUniformi("etf_blockMasks", unit));
+    ETF_CHECK(scene.Mapper->GetNumberOfRenders() == renders);
+  }
+  scene.Mapper->SetInputData(small);
+  const std::vector<float> again = scene.Render();
+  ETF_CHECK(messages->GetErrors() == 2);
+  ETF_CHECK(scene.Mapper->GetNumberOfRenders() == renders + 1);
+  ETF_CHECK(uniforms->GetUniformi("etf_blockMasks", unit));
+  ETF_CHECK(etf_test::MaxAlpha(again) > 0.5);
+}
+
 // The full Engine: lists on against skipping off, one oblique view.
 void EngineScene(const std::string& dataDir)
 {
@@ -330,6 +391,7 @@ int main(int argc, char* argv[])
   SyntheticScene();
   RampEdit();
   ListsOnlyWhenOn();
+  ListUploadFailure();
   EngineScene(etf_test::Argument(argc, argv, "-D", "Data"));
   return ETF_TEST_RESULT();
 }
