@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <new>
+#include <string>
 
 namespace
 {
@@ -27,15 +28,39 @@ struct SMPFor
   }
 };
 
-// Voxel |grad| of component c of a T array, with the histogram's code.
+// (value, |grad|) of component c of a T array into array (two floats a
+// voxel, allocated here), |grad| with the histogram's code; returns the count
+// of non-finite values. Throws std::bad_alloc when the magnitudes' storage
+// (first) or the array cannot be allocated.
 template <typename T>
-void ComputeMagnitudes(const T* data, int numberOfComponents, int component, const int dims[3],
-  const double spacing[3], etf::GradientMagnitudeField& field)
+vtkIdType ComputeFeatures(const T* data, int numberOfComponents, int component,
+  const int dims[3], const double spacing[3], vtkIdType n, vtkFloatArray* array)
 {
   const etf::ValueGradientSource<T> source(data, numberOfComponents, component, dims, spacing);
   const etf::SlabPartition slabs =
     etf::MakeSlabPartition(dims[2], static_cast<std::int64_t>(dims[0]) * dims[1]);
+  etf::GradientMagnitudeField field;
   etf::ComputeGradientMagnitudes(source, slabs, field, SMPFor());
+  if (!array->SetNumberOfValues(2 * n))
+  {
+    throw std::bad_alloc();
+  }
+  float* out = array->GetPointer(0);
+  const double* magnitudes = field.Magnitudes.get();
+  const T* values = data + component;
+  std::atomic<vtkIdType> nonFinite(0);
+  vtkSMPTools::For(0, n, 65536, [&](vtkIdType first, vtkIdType last) {
+    vtkIdType count = 0;
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const double value = static_cast<double>(values[i * numberOfComponents]);
+      count += std::isfinite(value) ? 0 : 1;
+      out[2 * i] = static_cast<float>(value);
+      out[2 * i + 1] = static_cast<float>(magnitudes[i]);
+    }
+    nonFinite += count;
+  });
+  return nonFinite;
 }
 } // namespace
 
@@ -49,19 +74,28 @@ void vtkEllipsoidalGaussianVolumeGradientImage::Release()
   this->Array = nullptr;
   this->BuiltScalars = nullptr;
   this->BuiltComponent = -1;
+  this->Failed = false;
 }
 
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeGradientImage::Update(
   vtkImageData* input, vtkDataArray* scalars, int component, std::string& error)
 {
-  if (this->Array && scalars == this->BuiltScalars &&
-    scalars->GetMTime() == this->BuiltScalarsMTime && input->GetMTime() == this->BuiltInputMTime &&
-    component == this->BuiltComponent)
+  error.clear();
+  // The scalars are the input's point or cell data: their Modified() is in
+  // the input's MTime (vtkDataSet::GetMTime includes its attributes'), so the
+  // input's MTime and the array's pointer tell a change of either.
+  const bool unchanged = scalars == this->BuiltScalars &&
+    input->GetMTime() == this->BuiltInputMTime && component == this->BuiltComponent;
+  if (unchanged && (this->Array || this->Failed))
   {
-    return false;
+    return false; // built, or failed for this input (reported once)
   }
   this->Release();
+  this->BuiltScalars = scalars;
+  this->BuiltInputMTime = input->GetMTime();
+  this->BuiltComponent = component;
+  this->Failed = true; // until built
   int dims[3];
   input->GetDimensions(dims);
   double spacing[3];
@@ -69,58 +103,39 @@ bool vtkEllipsoidalGaussianVolumeGradientImage::Update(
   const vtkIdType n = input->GetNumberOfPoints();
   const int nc = scalars->GetNumberOfComponents();
 
-  etf::GradientMagnitudeField field;
-  vtkSmartPointer<vtkFloatArray> array;
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetNumberOfComponents(2);
+  vtkIdType nonFinite = 0;
   try
   {
     switch (scalars->GetDataType())
     {
-      vtkTemplateMacro(ComputeMagnitudes(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-        nc, component, dims, spacing, field));
+      vtkTemplateMacro(nonFinite =
+                         ComputeFeatures(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+                           nc, component, dims, spacing, n, array));
       default:
         error = std::string("the rendered scalars' type (") + scalars->GetDataTypeAsString() +
           ") has no voxel gradient magnitude";
         return true;
     }
-    array = vtkSmartPointer<vtkFloatArray>::New();
-    array->SetNumberOfComponents(2);
-    array->SetNumberOfTuples(n);
   }
   catch (const std::bad_alloc&)
   {
     error = "out of memory for the voxel gradient magnitudes (" +
-      std::to_string(16 * static_cast<long long>(n)) + " bytes while they are computed)";
+      std::to_string(16 * static_cast<long long>(n)) +
+      " bytes while they are computed); not retried until the input or its scalars change";
     return true;
   }
   array->SetName(scalars->GetName() ? scalars->GetName() : "ETFValueGradientMagnitude");
   array->SetComponentName(0, "Value");
   array->SetComponentName(1, "GradientMagnitude");
-
-  // (value, |grad|) as float, and the count of non-finite values.
-  float* out = array->GetPointer(0);
-  const double* magnitudes = field.Magnitudes.get();
-  std::atomic<vtkIdType> nonFinite(0);
-  vtkSMPTools::For(0, n, 65536, [&](vtkIdType first, vtkIdType last) {
-    vtkIdType count = 0;
-    for (vtkIdType i = first; i < last; ++i)
-    {
-      const double value = scalars->GetComponent(i, component);
-      count += std::isfinite(value) ? 0 : 1;
-      out[2 * i] = static_cast<float>(value);
-      out[2 * i + 1] = static_cast<float>(magnitudes[i]);
-    }
-    nonFinite += count;
-  });
   this->NonFiniteValues = nonFinite;
 
   this->Image = vtkSmartPointer<vtkImageData>::New();
   this->Image->CopyStructure(input);
   this->Image->GetPointData()->SetScalars(array);
   this->Array = array;
-  this->BuiltScalars = scalars;
-  this->BuiltScalarsMTime = scalars->GetMTime();
-  this->BuiltInputMTime = input->GetMTime();
-  this->BuiltComponent = component;
+  this->Failed = false;
   ++this->Computations;
   return true;
 }

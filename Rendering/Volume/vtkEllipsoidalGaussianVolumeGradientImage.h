@@ -19,7 +19,9 @@
  * gradients, and |sum w_i g_i| <= sum w_i |g_i|).
  *
  * Update() recomputes only when the input, its scalars or the component
- * change (MTime and pointer), never for an ETF edit or a new frame.
+ * change (the input's MTime, which includes its arrays', and the array's
+ * pointer), never for an ETF edit or a new frame; nor after a failure (out
+ * of memory) until one of them changes.
  */
 #ifndef vtkEllipsoidalGaussianVolumeGradientImage_h
 #define vtkEllipsoidalGaussianVolumeGradientImage_h
@@ -41,8 +43,10 @@ public:
 
   /**
    * Rebuild if the input, its scalars or the component changed; true when
-   * rebuilt. When the image cannot be built (out of memory) error says why
-   * and GetArray() is null.
+   * it tried. When the image cannot be built (out of memory) error says why
+   * and GetArray() is null; the failure is remembered: later calls for the
+   * same input, scalars and component try nothing, leave error empty (it was
+   * reported) and return false.
    */
   bool Update(vtkImageData* input, vtkDataArray* scalars, int component, std::string& error);
 
@@ -68,8 +72,8 @@ private:
   vtkSmartPointer<vtkImageData> Image;
   vtkSmartPointer<vtkFloatArray> Array;
   vtkDataArray* BuiltScalars = nullptr;
-  vtkMTimeType BuiltScalarsMTime = 0;
-  vtkMTimeType BuiltInputMTime = 0;
+  vtkMTimeType BuiltInputMTime = 0; // includes the scalars' MTime
+  bool Failed = false;              // the last try for the Built* failed
   int BuiltComponent = -1;
   int Computations = 0;
   vtkIdType NonFiniteValues = 0;

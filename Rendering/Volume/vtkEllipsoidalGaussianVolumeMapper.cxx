@@ -344,7 +344,10 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
     impl.Gradient.Update(input, scalars, components[0], gradientError);
     if (!impl.Gradient.GetArray())
     {
-      vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+      if (!gradientError.empty()) // once per failure, not once per frame
+      {
+        vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+      }
       return false;
     }
     boxInput = impl.Gradient.GetImage();

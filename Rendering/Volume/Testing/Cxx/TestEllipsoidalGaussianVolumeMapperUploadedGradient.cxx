@@ -15,6 +15,10 @@
 // - Non-finite voxels: a NaN/Inf column through sphere A is transparent,
 //   every pixel finite, pixels 4+ voxels away unchanged within the skipping
 //   bound, the count of non-finite values is that of the values.
+// - Out of memory (the address space limited to 256 MB above what the test
+//   holds, a 384^3 input whose magnitudes need 900 MB): one error for two
+//   frames, no computation retried until the scalars are Modified() (then
+//   one more error); a fitting input renders again.
 // Accuracy against the CPU reference per definition:
 // Rendering/Reference/Testing/Cxx/TestGPUAgainstReference.cxx.
 #include "etfMapperTestScene.h"
@@ -28,8 +32,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace
 {
@@ -259,6 +268,66 @@ void TestNonFiniteVoxels()
   ETF_CHECK(scene.Mapper->GetNumberOfNonFiniteValues() == planted);
   ETF_CHECK(away <= vtkEllipsoidalGaussianVolumeMapper::GetSkippingOpticalDepthBound());
 }
+// Bytes of address space this process holds (/proc/self/statm, in pages).
+long long AddressSpaceBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  long long pages = 0;
+  statm >> pages;
+  return pages * sysconf(_SC_PAGESIZE);
+}
+
+void TestOutOfMemoryOnce()
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  std::printf("out of memory: not tested under a sanitizer (its allocator aborts)\n");
+#else
+  auto small = etf_test::MakeVolume(&etf_test::TwoSpheres);
+  Scene scene(small, 0.5);
+  scene.AddSphereFunctions();
+  scene.Mapper->SetGradientMagnitudeSourceToUploaded();
+  scene.Render(); // the GL is set up before the limit
+  const int computations = scene.Mapper->GetNumberOfGradientComputations();
+  vtkNew<vtkImageData> big;
+  big->SetDimensions(384, 384, 384);
+  big->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  std::memset(big->GetScalarPointer(), 0, static_cast<size_t>(big->GetNumberOfPoints()));
+  vtkNew<etf_test::MessageObserver> messages;
+  messages->Observe(scene.Mapper);
+  scene.Mapper->SetInputData(big);
+
+  rlimit saved{};
+  getrlimit(RLIMIT_AS, &saved);
+  rlimit limited = saved;
+  limited.rlim_cur = static_cast<rlim_t>(AddressSpaceBytes() + (256LL << 20));
+  if (saved.rlim_cur != RLIM_INFINITY && saved.rlim_cur < limited.rlim_cur)
+  {
+    std::printf("out of memory: the address space is already limited, not tested\n");
+    return;
+  }
+  ETF_CHECK(setrlimit(RLIMIT_AS, &limited) == 0);
+  scene.Render();
+  scene.Render();
+  const int errorsTwoFrames = messages->GetErrors();
+  const bool outOfMemory = messages->LastContains("out of memory");
+  big->GetPointData()->GetScalars()->Modified();
+  scene.Render();
+  const int errorsAfterEdit = messages->GetErrors();
+  setrlimit(RLIMIT_AS, &saved);
+  std::printf("out of memory: %d error(s) in two frames, %d after a scalar edit: %s",
+    errorsTwoFrames, errorsAfterEdit, etf_test::MessageText(messages->GetLast()).c_str());
+  ETF_CHECK(errorsTwoFrames == 1 && outOfMemory);
+  ETF_CHECK(errorsAfterEdit == 2);
+  ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == computations);
+  ETF_CHECK(scene.Mapper->GetUploadedGradientImage() == nullptr);
+
+  scene.Mapper->SetInputData(small);
+  const std::vector<float> again = scene.Render();
+  ETF_CHECK(messages->GetErrors() == 2);
+  ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == computations + 1);
+  ETF_CHECK(etf_test::MaxAlpha(again) > 0.5);
+#endif
+}
 } // namespace
 
 int main()
@@ -266,6 +335,7 @@ int main()
   TestVoxelCentres();
   TestCostsAndImages();
   TestNonFiniteVoxels();
+  TestOutOfMemoryOnce();
   vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
   vtkNew<etf_test::MessageObserver> messages;
   messages->Observe(mapper);
