@@ -1,5 +1,7 @@
 #include "vtkEllipsoidalGaussianReferenceRenderer.h"
 
+#include "FeatureHistogram.h"       // etf::ValueGradientSource, etf::MakeSlabPartition
+#include "GradientMagnitudeField.h" // etf::ComputeGradientMagnitudes: the histogram's |grad|
 #include "ReferenceIntegrator.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -34,7 +36,12 @@ namespace
 // field equals the render model's central differences of the interpolated
 // field at p +- spacing with clamped positions (both are linear in each cell,
 // and they agree at the voxel centres), so one interpolation gives the exact
-// feature. In TWO_FIELDS it holds the two axes' values. Each axis reads
+// feature. With voxel magnitudes (INTERPOLATED_VOXEL_MAGNITUDE) it holds
+// (value, |g|) with |g| from the histogram's own code,
+// etf::ComputeGradientMagnitudes of Core/GradientMagnitudeField.h (what the
+// mapper's UPLOADED image holds: NaN where the value or a neighbour is not
+// finite), so the interpolated |g| is the trilinear interpolation of the
+// voxel magnitudes. In TWO_FIELDS it holds the two axes' values. Each axis reads
 // component c of its array (the tuple magnitude for c = -1), as the set's
 // vtkETFFeatureSpace names them; the two arrays may differ.
 class VoxelFeatureField : public etf::FeatureSampler
@@ -73,7 +80,7 @@ public:
     image->GetDimensions(this->Dimensions);
     image->GetOrigin(this->Origin);
     image->GetSpacing(this->Spacing);
-    this->Gradient = !twoFields;
+    this->Gradient = !twoFields && !voxelMagnitudes;
     this->Stride = this->Gradient ? 4 : 2;
     this->Field.assign(static_cast<std::size_t>(count) * this->Stride, 0.0);
     auto value = [&](int axis, vtkIdType i) {
@@ -84,7 +91,7 @@ public:
     for (vtkIdType i = 0; i < count; ++i)
     {
       this->Field[i * this->Stride] = value(0, i);
-      if (!this->Gradient)
+      if (twoFields)
       {
         this->Field[i * this->Stride + 1] = value(1, i);
       }
@@ -92,18 +99,20 @@ public:
     if (this->Gradient)
     {
       this->ComputeCentralDifferences();
-      if (voxelMagnitudes)
+    }
+    else if (!twoFields)
+    {
+      // INTERPOLATED_VOXEL_MAGNITUDE: the values are component 0 of 2.
+      const etf::ValueGradientSource<double> source(
+        this->Field.data(), 2, 0, this->Dimensions, this->Spacing);
+      const etf::SlabPartition slabs = etf::MakeSlabPartition(this->Dimensions[2],
+        static_cast<std::int64_t>(this->Dimensions[0]) * this->Dimensions[1]);
+      etf::GradientMagnitudeField magnitudes;
+      etf::ComputeGradientMagnitudes(
+        source, slabs, magnitudes, [](int first, int last, auto&& body) { body(first, last); });
+      for (vtkIdType i = 0; i < count; ++i)
       {
-        // INTERPOLATED_VOXEL_MAGNITUDE: (|g|, 0, 0) per voxel, so that the
-        // magnitude of the interpolated triple is the trilinear
-        // interpolation of the (non-negative) voxel magnitudes.
-        for (vtkIdType i = 0; i < count; ++i)
-        {
-          double* g = &this->Field[i * 4 + 1];
-          g[0] = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-          g[1] = 0.0;
-          g[2] = 0.0;
-        }
+        this->Field[2 * i + 1] = magnitudes.Magnitudes[i];
       }
     }
     return true;

@@ -131,6 +131,12 @@ public:
    * ON_THE_FLY computes. INTERPOLATED_VOXEL_MAGNITUDE: the trilinear
    * interpolation of the voxel |gradient| (the histogram's per-voxel
    * magnitude), what the mapper's UPLOADED reads; it is >= the other.
+   * INTERPOLATED_VOXEL_MAGNITUDE computes the voxel magnitudes with the
+   * histogram's code (Core/GradientMagnitudeField.h): NaN where the value or
+   * a neighbour is not finite, as in the mapper's uploaded image. The
+   * reference has no treatment of non-finite data in either definition (the
+   * mapper draws such samples transparent): its pixels for such an input are
+   * not defined.
    */
   vtkSetClampMacro(GradientMagnitudeDefinition, int, 0, 1);
   vtkGetMacro(GradientMagnitudeDefinition, int);
