@@ -33,6 +33,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeGradientImage.cxx
     vtkEllipsoidalGaussianVolumeInput.cxx
     vtkEllipsoidalGaussianVolumeLighting.cxx
+    vtkEllipsoidalGaussianVolumeRenderCounter.cxx
     vtkEllipsoidalGaussianVolumeShader.cxx
     vtkEllipsoidalGaussianVolumeSkipping.cxx
     ${shader_sources}
@@ -42,6 +43,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeGradientImage.h
     vtkEllipsoidalGaussianVolumeInput.h
     vtkEllipsoidalGaussianVolumeLighting.h
+    vtkEllipsoidalGaussianVolumeRenderCounter.h
     vtkEllipsoidalGaussianVolumeShader.h
     vtkEllipsoidalGaussianVolumeSkipping.h
     ${shader_headers})

@@ -5,6 +5,7 @@
 #include "vtkEllipsoidalGaussianVolumeGradientImage.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
+#include "vtkEllipsoidalGaussianVolumeRenderCounter.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
 #include "vtkEllipsoidalGaussianVolumeSkipping.h"
 
@@ -55,10 +56,7 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkTimeStamp ShaderRebuildTime;    // forces the superclass to rebuild (volume switch)
   bool ReportShaderConfiguration = false;
 
-  vtkNew<vtkCallbackCommand> ShaderObserver;
-  bool SawUpdateShaderEvent = false;
-  vtkVolumeTexture* LastTexture = nullptr;
-  vtkMTimeType LastUploadTime = 0;
+  vtkEllipsoidalGaussianVolumeRenderCounter Counter; // shader builds, volume uploads
   vtkWeakPointer<vtkShaderProperty> LastProperty;
 
   vtkEllipsoidalGaussianVolumeShader Shader;
@@ -74,11 +72,6 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   int UniformComponents = 0;
   int UniformLimit = 0;
   vtkWeakPointer<vtkRenderWindow> LimitWindow;
-
-  static void OnUpdateShader(vtkObject*, unsigned long, void* clientData, void*)
-  {
-    static_cast<Internals*>(clientData)->SawUpdateShaderEvent = true;
-  }
 
   static void OnFunctionsModified(vtkObject*, unsigned long, void* clientData, void*)
   {
@@ -111,9 +104,7 @@ vtkEllipsoidalGaussianVolumeMapper::vtkEllipsoidalGaussianVolumeMapper()
   : Impl(new Internals)
 {
   this->Impl->Self = this;
-  this->Impl->ShaderObserver->SetClientData(this->Impl.get());
-  this->Impl->ShaderObserver->SetCallback(&Internals::OnUpdateShader);
-  this->AddObserver(vtkCommand::UpdateShaderEvent, this->Impl->ShaderObserver);
+  this->Impl->Counter.Observe(this);
   this->Impl->ModifiedForwarder->SetClientData(this->Impl.get());
   this->Impl->ModifiedForwarder->SetCallback(&Internals::OnFunctionsModified);
 }
@@ -594,7 +585,7 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   {
     return;
   }
-  impl.SawUpdateShaderEvent = false;
+  impl.Counter.BeginRender();
   {
     // The superclass compares GetMTime() with its shader build time: while it
     // renders, report the shader configuration only (see the class description).
@@ -616,12 +607,15 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   }
   ++this->NumberOfRenders;
 
-  // Without UpdateShaderEvent the superclass went through BuildShader.
-  if (!impl.SawUpdateShaderEvent)
+  if (impl.Counter.ShaderBuilt())
   {
     ++this->NumberOfShaderBuilds;
   }
-  this->CountUploads();
+  if (!this->AssembledInputs.empty() &&
+    impl.Counter.VolumeUploaded(this->AssembledInputs.begin()->second.Texture))
+  {
+    ++this->NumberOfVolumeUploads;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -698,29 +692,6 @@ unsigned int vtkEllipsoidalGaussianVolumeMapper::GetBlockListWord(int block, int
     return 0;
   }
   return skipping.GetBlocks().GetListWord(block, word);
-}
-
-//------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeMapper::CountUploads()
-{
-  // VTK 9.1 signals no volume upload publicly. AssembledInputs is the
-  // superclass's protected record of its inputs (a subclass may read it), and
-  // vtkVolumeTexture (an installed header) stamps UploadTime at each upload;
-  // a new texture (the superclass makes one when the volume changes) is an
-  // upload too. Used for the counter only, never for rendering.
-  if (this->AssembledInputs.empty())
-  {
-    return;
-  }
-  vtkVolumeTexture* texture = this->AssembledInputs.begin()->second.Texture;
-  if (texture &&
-    (texture != this->Impl->LastTexture ||
-      texture->UploadTime.GetMTime() != this->Impl->LastUploadTime))
-  {
-    this->Impl->LastTexture = texture;
-    this->Impl->LastUploadTime = texture->UploadTime.GetMTime();
-    ++this->NumberOfVolumeUploads;
-  }
 }
 
 //------------------------------------------------------------------------------

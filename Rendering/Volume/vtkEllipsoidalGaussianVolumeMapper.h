@@ -386,7 +386,6 @@ private:
   // The drawn ETFs as uniform values (edits never rebuild the shader).
   void PackFunctions(vtkEllipsoidalGaussianTransferFunction* tf, vtkVolume* vol);
   bool UsesBlockLists() const;
-  void CountUploads();
   // The superclass's copy of the input renders the (value, |grad|) array
   // with UPLOADED, the input's scalars otherwise.
   void SubstituteRenderedScalars(bool uploaded);
