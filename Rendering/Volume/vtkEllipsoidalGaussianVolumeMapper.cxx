@@ -5,6 +5,7 @@
 #include "vtkEllipsoidalGaussianVolumeGradientImage.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
+#include "vtkEllipsoidalGaussianVolumeRenderCounter.h"
 #include "vtkEllipsoidalGaussianVolumeShader.h"
 #include "vtkEllipsoidalGaussianVolumeSkipping.h"
 
@@ -55,10 +56,7 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkTimeStamp ShaderRebuildTime;    // forces the superclass to rebuild (volume switch)
   bool ReportShaderConfiguration = false;
 
-  vtkNew<vtkCallbackCommand> ShaderObserver;
-  bool SawUpdateShaderEvent = false;
-  vtkVolumeTexture* LastTexture = nullptr;
-  vtkMTimeType LastUploadTime = 0;
+  vtkEllipsoidalGaussianVolumeRenderCounter Counter; // shader builds, volume uploads
   vtkWeakPointer<vtkShaderProperty> LastProperty;
 
   vtkEllipsoidalGaussianVolumeShader Shader;
@@ -74,11 +72,6 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   int UniformComponents = 0;
   int UniformLimit = 0;
   vtkWeakPointer<vtkRenderWindow> LimitWindow;
-
-  static void OnUpdateShader(vtkObject*, unsigned long, void* clientData, void*)
-  {
-    static_cast<Internals*>(clientData)->SawUpdateShaderEvent = true;
-  }
 
   static void OnFunctionsModified(vtkObject*, unsigned long, void* clientData, void*)
   {
@@ -111,9 +104,7 @@ vtkEllipsoidalGaussianVolumeMapper::vtkEllipsoidalGaussianVolumeMapper()
   : Impl(new Internals)
 {
   this->Impl->Self = this;
-  this->Impl->ShaderObserver->SetClientData(this->Impl.get());
-  this->Impl->ShaderObserver->SetCallback(&Internals::OnUpdateShader);
-  this->AddObserver(vtkCommand::UpdateShaderEvent, this->Impl->ShaderObserver);
+  this->Impl->Counter.Observe(this);
   this->Impl->ModifiedForwarder->SetClientData(this->Impl.get());
   this->Impl->ModifiedForwarder->SetCallback(&Internals::OnFunctionsModified);
 }
@@ -344,7 +335,10 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
     impl.Gradient.Update(input, scalars, components[0], gradientError);
     if (!impl.Gradient.GetArray())
     {
-      vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+      if (!gradientError.empty()) // once per failure, not once per frame
+      {
+        vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+      }
       return false;
     }
     boxInput = impl.Gradient.GetImage();
@@ -559,7 +553,11 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   }
   for (const std::string& uploadError : uploadErrors)
   {
-    vtkErrorMacro(<< uploadError);
+    vtkErrorMacro(<< "Cannot render: " << uploadError);
+  }
+  if (!impl.Skipping.Uploaded(this->EmptySpaceSkipping, this->UsesBlockLists()))
+  {
+    return false; // the shader would read a texture that is not there
   }
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
@@ -587,7 +585,7 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   {
     return;
   }
-  impl.SawUpdateShaderEvent = false;
+  impl.Counter.BeginRender();
   {
     // The superclass compares GetMTime() with its shader build time: while it
     // renders, report the shader configuration only (see the class description).
@@ -609,12 +607,15 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
   }
   ++this->NumberOfRenders;
 
-  // Without UpdateShaderEvent the superclass went through BuildShader.
-  if (!impl.SawUpdateShaderEvent)
+  if (impl.Counter.ShaderBuilt())
   {
     ++this->NumberOfShaderBuilds;
   }
-  this->CountUploads();
+  if (!this->AssembledInputs.empty() &&
+    impl.Counter.VolumeUploaded(this->AssembledInputs.begin()->second.Texture))
+  {
+    ++this->NumberOfVolumeUploads;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -683,36 +684,14 @@ unsigned int vtkEllipsoidalGaussianVolumeMapper::GetBlockListWord(int block, int
 {
   const vtkEllipsoidalGaussianVolumeSkipping& skipping = this->Impl->Skipping;
   if (block < 0 || block >= skipping.GetBlocks().GetNumberOfBlocks() || word < 0 || word > 1 ||
-    !skipping.GetFlagsValid())
+    !skipping.GetFlagsValid() || !skipping.GetBlocks().HasLists())
   {
     vtkErrorMacro(<< "GetBlockListWord: no block " << block << ", word " << word
-                  << " at the last block update.");
+                  << " at the last block update (lists are built only while "
+                     "BlockFunctionLists and EmptySpaceSkipping are on).");
     return 0;
   }
   return skipping.GetBlocks().GetListWord(block, word);
-}
-
-//------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeMapper::CountUploads()
-{
-  // VTK 9.1 signals no volume upload publicly. AssembledInputs is the
-  // superclass's protected record of its inputs (a subclass may read it), and
-  // vtkVolumeTexture (an installed header) stamps UploadTime at each upload;
-  // a new texture (the superclass makes one when the volume changes) is an
-  // upload too. Used for the counter only, never for rendering.
-  if (this->AssembledInputs.empty())
-  {
-    return;
-  }
-  vtkVolumeTexture* texture = this->AssembledInputs.begin()->second.Texture;
-  if (texture &&
-    (texture != this->Impl->LastTexture ||
-      texture->UploadTime.GetMTime() != this->Impl->LastUploadTime))
-  {
-    this->Impl->LastTexture = texture;
-    this->Impl->LastUploadTime = texture->UploadTime.GetMTime();
-    ++this->NumberOfVolumeUploads;
-  }
 }
 
 //------------------------------------------------------------------------------

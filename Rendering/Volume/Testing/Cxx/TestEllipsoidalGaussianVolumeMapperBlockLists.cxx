@@ -12,6 +12,14 @@
 //   shows in the next frame (green over A, the same image as a fresh
 //   lists-off render within TOLERANCE), with no shader build, no volume
 //   upload and one block update; turning lists on/off rebuilds once each;
+// - lists are built only while on: with skipping on and lists off, a render
+//   and an ETF edit build none (0 list entries); turning lists on builds
+//   them at the next render (one block update, entries > 0) and that image
+//   is within TOLERANCE of skipping off;
+// - a list texture that cannot upload (2 nx texels over the GL's
+//   GL_MAX_3D_TEXTURE_SIZE, nx within it) gives one error per render, the
+//   render draws nothing and binds no list texture (no etf_blockMasks
+//   uniform); with a fitting input the next render draws again;
 // - the full Engine (Data/engine_ct.nhdr) with vtkGMMHistogramFilter's default
 //   suggestions and with a narrow ETF (1 histogram bin along the value axis):
 //   lists on == skipping on without lists == skipping off within TOLERANCE
@@ -22,7 +30,14 @@
 #include "etfObliqueViewScene.h"
 #include "etfTestUtilities.h"
 
+#include "etfMessageObserver.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkShaderProperty.h"
+#include "vtkUniforms.h"
+#include "vtk_glew.h" // For GL_MAX_3D_TEXTURE_SIZE
 
 #include <cstdio>
 #include <string>
@@ -188,6 +203,95 @@ void RampEdit()
   ETF_CHECK(movedDifference <= Tolerance);
 }
 
+// Lists off (the default): neither a render nor an ETF edit builds lists;
+// turning them on builds them at the next render.
+void ListsOnlyWhenOn()
+{
+  auto image = etf_test::MakeVolume(etf_test::TwoSpheres);
+  etf_test::Scene scene(image, 0.5);
+  scene.AddSphereFunctions();
+  scene.Mapper->EmptySpaceSkippingOn();
+  scene.Mapper->BlockFunctionListsOff();
+  scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfActiveBlocks() > 0);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockListEntries() == 0);
+  const int blockUpdates = scene.Mapper->GetNumberOfBlockUpdates();
+  scene.Functions->Translate(1, 2.0, 0.0);
+  scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 1);
+  std::printf("lists off: %lld list entries after a render and an edit (0 expected)\n",
+    static_cast<long long>(scene.Mapper->GetNumberOfBlockListEntries()));
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockListEntries() == 0);
+
+  scene.Mapper->EmptySpaceSkippingOff();
+  const std::vector<float> exact = scene.Render();
+  scene.Mapper->EmptySpaceSkippingOn();
+  scene.Mapper->BlockFunctionListsOn();
+  const int updatesBeforeOn = scene.Mapper->GetNumberOfBlockUpdates();
+  const std::vector<float> listed = scene.Render();
+  const int active = scene.Mapper->GetNumberOfActiveBlocks();
+  const vtkIdType entries = scene.Mapper->GetNumberOfBlockListEntries();
+  const double difference = etf_test::MaxDifference(listed, exact);
+  std::printf("lists turned on: %d block update(s), %lld list entries for %d active blocks, "
+              "vs skipping off max %.5f\n",
+    scene.Mapper->GetNumberOfBlockUpdates() - updatesBeforeOn, static_cast<long long>(entries),
+    active, difference);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == updatesBeforeOn + 1);
+  ETF_CHECK(entries >= active && active > 0);
+  ETF_CHECK(difference <= Tolerance);
+  ETF_CHECK(etf_test::MaxAlpha(listed) > 0.5);
+}
+
+// A failed list upload: one error a render, nothing bound, nothing drawn.
+void ListUploadFailure()
+{
+  auto small = etf_test::MakeVolume(etf_test::TwoSpheres);
+  etf_test::Scene scene(small, 0.5);
+  scene.AddSphereFunctions();
+  scene.Mapper->BlockFunctionListsOn();
+  scene.Render();
+  int maximum = 0;
+  vtkOpenGLRenderWindow::SafeDownCast(scene.Window)
+    ->GetState()
+    ->vtkglGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maximum);
+  // nx blocks of 8 voxels along x, one along y and z: the extinction
+  // texture (nx wide) fits, the list texture (2 nx wide) does not.
+  const int nx = maximum / 2 + 1;
+  if (maximum <= 0 || nx > 32768)
+  {
+    std::printf("list upload failure: GL_MAX_3D_TEXTURE_SIZE %d, not tested\n", maximum);
+    return;
+  }
+  vtkNew<vtkImageData> wide;
+  wide->SetDimensions(8 * nx + 1, 9, 9);
+  wide->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* values = static_cast<unsigned char*>(wide->GetScalarPointer());
+  std::fill(values, values + wide->GetNumberOfPoints(), static_cast<unsigned char>(100));
+  vtkNew<etf_test::MessageObserver> messages;
+  messages->Observe(scene.Mapper);
+  scene.Mapper->SetInputData(wide);
+  vtkUniforms* uniforms = scene.Volume->GetShaderProperty()->GetFragmentCustomUniforms();
+  int unit = -1;
+  int renders = scene.Mapper->GetNumberOfRenders();
+  for (int frame = 1; frame <= 2; ++frame)
+  {
+    scene.Render();
+    std::printf("list upload failure (%d x 1 x 1 blocks, GL 3D limit %d), frame %d: %d "
+                "error(s): %s",
+      nx, maximum, frame, messages->GetErrors(), etf_test::MessageText(messages->GetLast()).c_str());
+    ETF_CHECK(messages->GetErrors() == frame);
+    ETF_CHECK(messages->LastContains("the block ETF lists ("));
+    ETF_CHECK(!uniforms->GetUniformi("etf_blockMasks", unit));
+    ETF_CHECK(scene.Mapper->GetNumberOfRenders() == renders);
+  }
+  scene.Mapper->SetInputData(small);
+  const std::vector<float> again = scene.Render();
+  ETF_CHECK(messages->GetErrors() == 2);
+  ETF_CHECK(scene.Mapper->GetNumberOfRenders() == renders + 1);
+  ETF_CHECK(uniforms->GetUniformi("etf_blockMasks", unit));
+  ETF_CHECK(etf_test::MaxAlpha(again) > 0.5);
+}
+
 // The full Engine: lists on against skipping off, one oblique view.
 void EngineScene(const std::string& dataDir)
 {
@@ -286,6 +390,8 @@ int main(int argc, char* argv[])
 {
   SyntheticScene();
   RampEdit();
+  ListsOnlyWhenOn();
+  ListUploadFailure();
   EngineScene(etf_test::Argument(argc, argv, "-D", "Data"));
   return ETF_TEST_RESULT();
 }
