@@ -73,13 +73,11 @@ struct vtkETFFeatureHistogram::Internals
   // another did not, every piece stops here.
   static bool AllPiecesReady(vtkETFFeatureHistogram* self, Result& r)
   {
-    if (self->AllPiecesSucceeded(true))
+    if (self->AgreeAllPiecesSucceeded(true))
     {
       return true;
     }
     r.FailureShared = true;
-    vtkErrorWithObjectMacro(self, "The histogram failed on another piece of the distributed volume (its error is "
-                                  "reported there): no histogram on any piece.");
     return false;
   }
 
@@ -135,14 +133,10 @@ struct vtkETFFeatureHistogram::Internals
     return true;
   }
 
-  // After binning: the counts of all pieces (ReduceHistogram), once every
-  // piece got here.
+  // After binning: the counts of all pieces (ReduceHistogram, which agrees
+  // first that every piece got here, in one call with its own preparation).
   static bool ReduceCounts(vtkETFFeatureHistogram* self, Result& r)
   {
-    if (!AllPiecesReady(self, r))
-    {
-      return false;
-    }
     if (!self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
           static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange))
     {
@@ -678,6 +672,20 @@ int vtkETFFeatureHistogram::RequestUpdateExtent(
 bool vtkETFFeatureHistogram::AllPiecesSucceeded(bool thisPieceSucceeded)
 {
   return thisPieceSucceeded;
+}
+
+bool vtkETFFeatureHistogram::AgreeAllPiecesSucceeded(bool thisPieceSucceeded)
+{
+  if (this->AllPiecesSucceeded(thisPieceSucceeded))
+  {
+    return true;
+  }
+  if (thisPieceSucceeded)
+  {
+    vtkErrorMacro("The histogram failed on another piece of the distributed volume (its error is "
+                  "reported there): no histogram on any piece.");
+  }
+  return false;
 }
 
 void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])

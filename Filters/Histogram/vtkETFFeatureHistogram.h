@@ -227,24 +227,36 @@ protected:
   virtual bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid);
   /**
    * Called with this piece's counts and per-bin feature sums (2 per bin) and
-   * its skipped and out-of-range counts after binning; a distributed
-   * subclass sums them over all pieces (the sums in a fixed piece order, to
-   * stay reproducible). Returns false to fail the execution (after reporting
-   * why with vtkErrorMacro). Serial: true.
+   * its skipped and out-of-range counts after binning, by every piece that
+   * got there without an error; a piece that failed before calls
+   * AllPiecesSucceeded(false) instead. A distributed subclass first agrees
+   * with AgreeAllPiecesSucceeded (true when its preparation succeeded;
+   * this matches the failed pieces' call) and then sums them over all
+   * pieces (the sums in a fixed piece order, to stay reproducible). Returns
+   * false to fail the execution (after reporting why with vtkErrorMacro).
+   * Serial: true.
    */
   virtual bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
     std::int64_t& outOfRange);
   /**
    * Called by every piece, with whether it got here without an error, right
-   * before each reduction hook (ReduceFeatureRange when a range is automatic,
-   * ReduceHistogram) and once after the outputs are filled; a piece that
-   * fails anywhere calls it once more with false, unless a call already
-   * returned false. Returns whether every piece succeeded; when false the
-   * execution ends with an error on every piece, with no further hook
-   * called. A reduction hook that returns false must have failed on every
-   * piece alike. Serial: returns thisPieceSucceeded.
+   * before ReduceFeatureRange (when a range is automatic) and once after the
+   * outputs are filled; a piece that fails anywhere calls it once more with
+   * false, unless a call already returned false. ReduceHistogram makes this
+   * agreement itself, as its first collective (AgreeAllPiecesSucceeded), so
+   * that its own preparation (e.g. buffers that may fail to allocate) is
+   * agreed on in the same call. Returns whether every piece succeeded; when
+   * false the execution ends with an error on every piece, with no further
+   * hook called. A reduction hook that returns false must have failed on
+   * every piece alike. Serial: returns thisPieceSucceeded.
    */
   virtual bool AllPiecesSucceeded(bool thisPieceSucceeded);
+  /**
+   * AllPiecesSucceeded(thisPieceSucceeded) and, where this piece succeeded
+   * but another did not, the error that says so (the other piece reports
+   * its own). For a reduction hook's own agreement.
+   */
+  bool AgreeAllPiecesSucceeded(bool thisPieceSucceeded);
   /**
    * The extent whose points this execution bins, in the input's structured
    * coordinates (the OwnedExtent rules apply: inside the input's extent, or

@@ -244,13 +244,10 @@ bool vtkPETFFeatureHistogram::ReduceHistogram(
     allocated = false;
     vtkErrorMacro("Out of memory for reducing " << bins << " bins over " << processes << " processes.");
   }
-  // A reduction hook that fails must fail on every rank alike.
-  if (!this->AllPiecesSucceeded(allocated))
+  // The one agreement before the count reduction: every rank got here and
+  // has its buffers (a rank that failed earlier calls AllPiecesSucceeded(false)).
+  if (!this->AgreeAllPiecesSucceeded(allocated))
   {
-    if (allocated)
-    {
-      vtkErrorMacro("Reducing the histogram failed on another process (out of memory there).");
-    }
     return false;
   }
   vtkTypeInt64 localTotals[2] = { skipped, outOfRange }, globalTotals[2] = { 0, 0 };
