@@ -8,6 +8,7 @@ set(core_sources
   ExpectationMaximization.cxx
   FeatureHistogram.cxx
   GaussianMixture.cxx
+  GaussianWhitening.cxx
   GreedyMixtureFitter.cxx
   OpacitySuggestion.cxx
   PerceptualColors.cxx
@@ -22,6 +23,7 @@ set(core_headers
   FeatureSpace.h
   GaussLegendre.h
   GaussianMixture.h
+  GaussianWhitening.h
   GradientMagnitudeField.h
   GreedyMixtureFitter.h
   OpacitySuggestion.h

@@ -1,16 +1,13 @@
 #include "GaussianMixture.h"
 
+#include "GaussianWhitening.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace etf
 {
-
-namespace
-{
-constexpr double LogTwoPi = 1.8378770664093454835606594728112;
-}
 
 double WeightedSamples::TotalWeight() const
 {
@@ -31,22 +28,11 @@ void WeightedSamples::Add(const double* point, double weight)
 double GaussianMixture::ComponentLogDensity(std::size_t j, const double* x) const
 {
   const GaussianComponent& c = this->Components[j];
-  const int d = this->Dimension;
-  if (c.Mean.size() != d || c.Covariance.rows() != d || c.Covariance.cols() != d)
+  if (c.Mean.size() != this->Dimension)
   {
     return -std::numeric_limits<double>::infinity();
   }
-  Eigen::LLT<Eigen::MatrixXd> llt(c.Covariance);
-  if (llt.info() != Eigen::Success)
-  {
-    return -std::numeric_limits<double>::infinity();
-  }
-  const Eigen::VectorXd dx = Eigen::Map<const Eigen::VectorXd>(x, d) - c.Mean;
-  const Eigen::VectorXd z = llt.matrixL().solve(dx);
-  const double logDet = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
-  const double result = -0.5 * (d * LogTwoPi + logDet + z.squaredNorm());
-  // A NaN here means a broken covariance (e.g. inf entries): treat as singular.
-  return std::isnan(result) ? -std::numeric_limits<double>::infinity() : result;
+  return GaussianWhitening(c.Mean, c.Covariance).LogDensity(x);
 }
 
 double GaussianMixture::LogDensity(const double* x) const
@@ -118,31 +104,25 @@ std::vector<double> VoxelFractions(const GaussianMixture& mixture, const Weighte
   {
     return owned;
   }
-  // log w_j - log det(cov_j) / 2 and the whitening L_j^-1 (cov_j = L_j L_j^T)
-  // of each component, once: the constant -d log(2 pi) / 2 is the same for
-  // all and left out.
+  // Each component factored once (GaussianWhitening, as ComponentLogDensity):
+  // log w_j - log det(cov_j) / 2; the constant -d log(2 pi) / 2 is the same
+  // for all and left out.
   const double minusInf = -std::numeric_limits<double>::infinity();
   std::vector<double> offsets(k, minusInf);
-  std::vector<Eigen::MatrixXd> whitening(k);
+  std::vector<GaussianWhitening> whitening;
+  whitening.reserve(k);
   for (std::size_t j = 0; j < k; ++j)
   {
     const GaussianComponent& c = mixture[j];
-    if (c.Mean.size() != d || c.Covariance.rows() != d || c.Covariance.cols() != d)
+    whitening.emplace_back(c.Mean, c.Covariance);
+    if (c.Mean.size() != d || !whitening[j].Valid())
     {
       continue;
     }
-    Eigen::LLT<Eigen::MatrixXd> llt(c.Covariance);
-    if (llt.info() != Eigen::Success)
-    {
-      continue;
-    }
-    const Eigen::MatrixXd factor = llt.matrixL();
-    whitening[j] = factor.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));
-    const double halfLogDet = factor.diagonal().array().log().sum();
-    const double offset = std::log(std::max(c.Weight, 1e-300)) - halfLogDet;
+    const double offset = std::log(std::max(c.Weight, 1e-300)) - whitening[j].HalfLogDeterminant();
     offsets[j] = std::isnan(offset) ? minusInf : offset;
   }
-  Eigen::VectorXd dx(d), z(d); // preallocated: no allocation per sample
+  Eigen::VectorXd z(d); // preallocated: no allocation per sample
   for (std::size_t i = 0; i < samples.Size(); ++i)
   {
     const double* x = samples.Point(i);
@@ -154,12 +134,7 @@ std::vector<double> VoxelFractions(const GaussianMixture& mixture, const Weighte
       {
         continue;
       }
-      for (int a = 0; a < d; ++a)
-      {
-        dx[a] = x[a] - mixture[j].Mean[a];
-      }
-      z.noalias() = whitening[j] * dx;
-      const double l = offsets[j] - 0.5 * z.squaredNorm();
+      const double l = offsets[j] - 0.5 * whitening[j].SquaredDistance(x, z);
       if (l > bestLog)
       {
         bestLog = l;

@@ -53,7 +53,8 @@ public:
   const GaussianComponent& operator[](std::size_t j) const { return this->Components[j]; }
   void Add(const GaussianComponent& component) { this->Components.push_back(component); }
 
-  /// log N(x | mean_j, cov_j), without the weight. -inf for a singular covariance.
+  /// log N(x | mean_j, cov_j), without the weight (GaussianWhitening). -inf
+  /// for a singular or non-finite covariance, or sizes that disagree.
   double ComponentLogDensity(std::size_t j, const double* x) const;
   /// log sum_j w_j N(x | mean_j, cov_j), computed with log-sum-exp.
   double LogDensity(const double* x) const;
@@ -73,7 +74,8 @@ private:
 /// unless every one is singular). With histogram bin centres weighted by
 /// their voxel counts: the fraction of the voxels each component "owns".
 /// All zeros for an empty mixture or a zero total weight. One LLT per
-/// component, then O(samples x components). vtkGMMHistogramFilter's
+/// component (GaussianWhitening, as ComponentLogDensity), then
+/// O(samples x components) triangular solves. vtkGMMHistogramFilter's
 /// VoxelFraction column and the histogram editor's readout both use it.
 std::vector<double> VoxelFractions(const GaussianMixture& mixture, const WeightedSamples& samples);
 
