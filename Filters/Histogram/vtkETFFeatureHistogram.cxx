@@ -688,7 +688,7 @@ bool vtkETFFeatureHistogram::AgreeAllPiecesSucceeded(bool thisPieceSucceeded)
   return false;
 }
 
-void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])
+bool vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])
 {
   const int none[6] = { 0, -1, 0, -1, 0, -1 };
   if (this->UseOwnedExtent)
@@ -703,6 +703,7 @@ void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInforma
   {
     std::copy_n(none, 6, extent);
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -756,18 +757,23 @@ int vtkETFFeatureHistogram::RequestData(
   this->ReusedFeatures = false;
   // First, on every piece whatever follows (a distributed subclass may reduce here).
   int binned[6];
-  this->ComputeBinnedExtent(input, inputVector[0]->GetInformationObject(0), binned);
-
   Internals::Result result;
   bool ok = false;
-  try
+  if (!this->ComputeBinnedExtent(input, inputVector[0]->GetInformationObject(0), binned))
   {
-    ok = Internals::Execute(this, input, inputVector, binned, result, image, samples);
+    result.FailureShared = true; // every piece knows (and reported) it
   }
-  catch (const std::bad_alloc&)
+  else
   {
-    vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
-                                                      << " bins; use fewer bins.");
+    try
+    {
+      ok = Internals::Execute(this, input, inputVector, binned, result, image, samples);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
+                                                        << " bins; use fewer bins.");
+    }
   }
   if (!ok && !result.FailureShared)
   {

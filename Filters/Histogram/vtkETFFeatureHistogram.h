@@ -57,8 +57,13 @@
  * an owned extent outside the input, running out of memory) must not leave
  * the others waiting in a reduction: before each reduction and at the end
  * every piece calls AllPiecesSucceeded (a distributed subclass reduces the
- * flag), and a piece that failed calls it once more with false, so that
- * every piece ends the execution with an error together.
+ * flag; ReduceHistogram makes that agreement itself), and a piece that
+ * failed calls it once more with false, so that every piece ends the
+ * execution with an error together. The settings that decide which
+ * reductions run and what they add up (UseOwnedExtent, AutomaticRange,
+ * Range, NumberOfBins, GhostPointMask, the feature-space mode) must be the
+ * same on every piece: a distributed subclass checks that in
+ * ComputeBinnedExtent (vtkPETFFeatureHistogram does).
  */
 #ifndef vtkETFFeatureHistogram_h
 #define vtkETFFeatureHistogram_h
@@ -261,10 +266,14 @@ protected:
    * The extent whose points this execution bins, in the input's structured
    * coordinates (the OwnedExtent rules apply: inside the input's extent, or
    * empty). Called once per execution on every piece, first of all, input
-   * null or not (a distributed subclass may make a collective call here).
-   * Serial: OwnedExtent when UseOwnedExtent is on, else the input's extent.
+   * null or not (a distributed subclass makes a collective call here, e.g.
+   * to check that the settings agree). Returns false when the execution
+   * cannot go on on any piece (it must then return false on every piece
+   * alike, after reporting why with vtkErrorMacro): the execution fails
+   * with no further hook called. Serial: true, with OwnedExtent when
+   * UseOwnedExtent is on, else the input's extent.
    */
-  virtual void ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]);
+  virtual bool ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]);
 
   int NumberOfBins[2] = { 256, 256 };
   bool AutomaticRange[2] = { true, true };

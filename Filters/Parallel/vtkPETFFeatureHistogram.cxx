@@ -2,6 +2,7 @@
 
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkETFFeatureSpace.h"
 #include "vtkExtentTranslator.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <new>
+#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkPETFFeatureHistogram);
@@ -121,12 +123,37 @@ int vtkPETFFeatureHistogram::RequestUpdateExtent(
   return 1;
 }
 
-void vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation* inInfo, int extent[6])
+namespace
 {
-  if (!this->Distributed() || this->UseOwnedExtent)
+// The settings that must be the same on every rank: they decide which
+// collective calls an execution makes (UseOwnedExtent, AutomaticRange), the
+// length of the count reduction (NumberOfBins) and what the summed bins mean
+// (a fixed Range, GhostPointMask, the feature-space mode).
+enum Setting
+{
+  UseOwnedExtentSetting,
+  AutomaticRange0,
+  AutomaticRange1,
+  Bins0,
+  Bins1,
+  Range0Minimum,
+  Range0Maximum,
+  Range1Minimum,
+  Range1Maximum,
+  GhostMaskSetting,
+  FeatureSpaceMode,
+  NumberOfSettings
+};
+const char* const SettingNames[NumberOfSettings] = { "UseOwnedExtent", "AutomaticRange[0]", "AutomaticRange[1]",
+  "NumberOfBins[0]", "NumberOfBins[1]", "Range[0] minimum", "Range[0] maximum", "Range[1] minimum",
+  "Range[1] maximum", "GhostPointMask", "the feature-space mode" };
+} // namespace
+
+bool vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation* inInfo, int extent[6])
+{
+  if (!this->Distributed())
   {
-    this->Superclass::ComputeBinnedExtent(input, inInfo, extent);
-    return;
+    return this->Superclass::ComputeBinnedExtent(input, inInfo, extent);
   }
   int whole[6];
   std::copy(this->GlobalExtent, this->GlobalExtent + 6, whole);
@@ -138,23 +165,68 @@ void vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInform
   {
     input->GetExtent(whole);
   }
-  // Does every rank hold the whole volume, with no ghost flags? Then no
-  // piece was produced (the producer ignored the request) and the ranks
-  // split the volume among themselves as the extent translator would.
-  int local = 0, all = 0;
-  if (input && input->GetNumberOfPoints() > 0 &&
+  // One collective, the first of every execution whatever the settings: do
+  // the settings agree (MIN of each and of its negation: equal everywhere iff
+  // min == max), and does every rank hold the whole volume with no ghost
+  // flags? Then no piece was produced (the producer ignored the request, or
+  // the same image was given to every rank) and the ranks split the volume
+  // among themselves as the extent translator would.
+  double settings[NumberOfSettings] = {};
+  settings[UseOwnedExtentSetting] = this->UseOwnedExtent ? 1.0 : 0.0;
+  for (int a = 0; a < 2; ++a)
+  {
+    settings[AutomaticRange0 + a] = this->AutomaticRange[a] ? 1.0 : 0.0;
+    settings[Bins0 + a] = this->NumberOfBins[a];
+    settings[Range0Minimum + 2 * a] = this->AutomaticRange[a] ? 0.0 : this->Range[a][0];
+    settings[Range0Maximum + 2 * a] = this->AutomaticRange[a] ? 0.0 : this->Range[a][1];
+  }
+  settings[GhostMaskSetting] = this->GhostPointMask;
+  settings[FeatureSpaceMode] = this->FeatureSpace->GetMode();
+  double local[1 + 2 * NumberOfSettings], reduced[1 + 2 * NumberOfSettings];
+  local[0] = 0.0;
+  if (!this->UseOwnedExtent && input && input->GetNumberOfPoints() > 0 &&
     !input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
   {
     const int* e = input->GetExtent();
-    local = std::equal(e, e + 6, whole) ? 1 : 0;
+    local[0] = std::equal(e, e + 6, whole) ? 1.0 : 0.0;
   }
-  if (!this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::MIN_OP))
+  for (int s = 0; s < NumberOfSettings; ++s)
   {
-    all = 0;
+    local[1 + s] = settings[s];
+    local[1 + NumberOfSettings + s] = -settings[s];
+  }
+  if (!this->Controller->AllReduce(local, reduced, 1 + 2 * NumberOfSettings, vtkCommunicator::MIN_OP))
+  {
+    vtkErrorMacro("Comparing the histogram settings over " << this->Controller->GetNumberOfProcesses()
+                                                           << " processes failed.");
+    return false;
+  }
+  std::ostringstream differing;
+  for (int s = 0; s < NumberOfSettings; ++s)
+  {
+    const double minimum = reduced[1 + s], maximum = -reduced[1 + NumberOfSettings + s];
+    if (minimum != maximum)
+    {
+      differing << (differing.tellp() > 0 ? ", " : "") << SettingNames[s] << " (from " << minimum << " to "
+                << maximum << ", here " << settings[s] << ")";
+    }
+  }
+  if (differing.tellp() > 0)
+  {
+    vtkErrorMacro("The histogram settings differ between the " << this->Controller->GetNumberOfProcesses()
+                                                               << " processes: " << differing.str()
+                                                               << ". They must be the same on every process (they "
+                                                                  "decide the reductions and the bins): no histogram "
+                                                                  "on any process.");
+    return false;
+  }
+  if (this->UseOwnedExtent)
+  {
+    return this->Superclass::ComputeBinnedExtent(input, inInfo, extent);
   }
   std::fill(extent, extent + 6, 0);
   extent[1] = extent[3] = extent[5] = -1;
-  if (all == 1)
+  if (reduced[0] == 1.0)
   {
     vtkNew<vtkExtentTranslator> translator;
     int piece[6];
@@ -176,6 +248,7 @@ void vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInform
   {
     ComputeOwnedExtent(input, whole, extent);
   }
+  return true;
 }
 
 bool vtkPETFFeatureHistogram::AllPiecesSucceeded(bool thisPieceSucceeded)

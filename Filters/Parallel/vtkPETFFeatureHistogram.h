@@ -36,6 +36,15 @@
  * flags (a producer that ignores piece requests, e.g. SetInputData of the
  * same image on every rank) each rank bins the extent translator's piece
  * of its rank, so every voxel is still counted once.
+ *
+ * The settings must be the same on every rank: UseOwnedExtent and
+ * AutomaticRange decide which collective calls an execution makes,
+ * NumberOfBins the length of the count reduction, a fixed Range,
+ * GhostPointMask and the feature-space mode what the summed bins mean. They
+ * are compared in the execution's first collective call (one AllReduce,
+ * which also tells whether every rank holds the whole volume); where one
+ * differs every rank reports the same error and the execution fails on
+ * every rank (no hang, outputs empty, executed again at the next Update).
  * Without a controller, or with one process, it is vtkETFFeatureHistogram.
  *
  * VTK's vtkPExtractHistogram2D (Filters/ParallelImaging) reduces a 2D
@@ -96,7 +105,7 @@ protected:
   ~vtkPETFFeatureHistogram() override;
 
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  void ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]) override;
+  bool ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]) override;
   bool AllPiecesSucceeded(bool thisPieceSucceeded) override;
   bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid) override;
   bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,

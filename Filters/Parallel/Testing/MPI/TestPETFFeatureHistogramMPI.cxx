@@ -18,7 +18,10 @@
 //   array has the wrong type) is an error on every rank, with empty outputs,
 //   no hang (SIGALRM aborts a hung run after 100 s; ctest's TIMEOUT too), for
 //   the histogram and for the mixture filter; after the bad piece is fixed,
-//   the next Update on every rank gives the serial result again.
+//   the next Update on every rank gives the serial result again;
+// - a setting that decides the collective calls or the bins (NumberOfBins,
+//   UseOwnedExtent, AutomaticRange) differs on one rank: one error naming it
+//   on every rank, empty outputs, no hang; fixed, the next Update is serial.
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -372,6 +375,61 @@ void TestErrorOnOneRank()
                     fit->GetTransferFunction()->GetNumberOfFunctions() == 0),
     "the mixture filter: an error on one rank is an error on every rank");
 }
+
+// A setting that decides the collective calls or the bins differs on one
+// rank: one clear error on every rank naming it, empty outputs, no hang;
+// after the setting is fixed the next Update gives the serial counts.
+void TestSettingsDiffer()
+{
+  const int odd = Ranks > 2 ? 1 : 0; // a rank that holds points
+  const char* names[3] = { "NumberOfBins[0]", "UseOwnedExtent", "AutomaticRange[0]" };
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    vtkSmartPointer<vtkImageData> piece = HandPiece();
+    vtkNew<vtkPETFFeatureHistogram> parallel;
+    parallel->SetInputData(piece);
+    parallel->SetGlobalExtent(const_cast<int*>(Whole));
+    parallel->SetNumberOfBins(40, 30);
+    if (Rank == odd && kind == 0)
+    {
+      parallel->SetNumberOfBins(41, 30);
+    }
+    if (Rank == odd && kind == 1)
+    {
+      int owned[6];
+      vtkPETFFeatureHistogram::ComputeOwnedExtent(piece, Whole, owned);
+      parallel->SetOwnedExtent(owned); // its own points: right alone, but the others make another collective call
+      parallel->UseOwnedExtentOn();
+    }
+    if (Rank == odd && kind == 2)
+    {
+      parallel->SetRange(0, 0.0, 120.0);
+    }
+    vtkNew<etf_test::MessageObserver> messages, executive;
+    messages->Observe(parallel);
+    executive->Observe(parallel->GetExecutive());
+    parallel->Update();
+    const bool failed = messages->GetErrors() == 1 && executive->GetErrors() == 1 &&
+      parallel->GetOutput()->GetNumberOfPoints() == 0 && parallel->GetSamplesOutput()->GetNumberOfRows() == 0;
+    const bool told = messages->LastContains("settings differ") && messages->LastContains(names[kind]);
+    std::cout << "rank " << Rank << " settings case " << kind << ": " << messages->GetErrors() << " error(s), last: "
+              << messages->GetLast().substr(messages->GetLast().find("): ") == std::string::npos ? 0 : messages->GetLast().find("): ") + 3);
+    etf_test::Check(OnEveryRank(failed), "a setting differs on one rank: one error and empty outputs on every rank", kind);
+    etf_test::Check(OnEveryRank(told), "every rank's error says which setting differs", kind);
+
+    if (Rank == odd)
+    {
+      parallel->SetNumberOfBins(40, 30);
+      parallel->UseOwnedExtentOff();
+      parallel->SetAutomaticRange(0, true);
+    }
+    messages->Reset();
+    parallel->Update();
+    const std::vector<double> counts = Counts(parallel->GetOutput());
+    etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && !counts.empty() && counts == SerialCounts(false)),
+      "after the setting is fixed, the next Update gives serial counts on every rank", kind);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -398,6 +456,7 @@ int main(int argc, char* argv[])
   TestHandPieces();
   TestHandPiecesFit();
   TestErrorOnOneRank();
+  TestSettingsDiffer();
   int failures = etf_test::FailureCount(), any = 0;
   controller->AllReduce(&failures, &any, 1, vtkCommunicator::MAX_OP);
   if (Rank == 0)
