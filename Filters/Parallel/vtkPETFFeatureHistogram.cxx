@@ -1,6 +1,7 @@
 #include "vtkPETFFeatureHistogram.h"
 
 #include "vtkCommunicator.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkETFFeatureSpace.h"
 #include "vtkExtentTranslator.h"
@@ -125,6 +126,27 @@ int vtkPETFFeatureHistogram::RequestUpdateExtent(
 
 namespace
 {
+// Whether a piece has points flagged DUPLICATEPOINT (a ghost layer: the
+// piece of a distributed volume) or a vtkGhostType array this filter cannot
+// read (the superclass reports it). A ghost array with HIDDENPOINT flags
+// only (blanking) does not make a piece.
+bool HasDuplicatePoints(vtkImageData* input)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  if (!array)
+  {
+    return false;
+  }
+  auto* ghosts = vtkArrayDownCast<vtkUnsignedCharArray>(array);
+  if (!ghosts || ghosts->GetNumberOfComponents() != 1)
+  {
+    return true;
+  }
+  const unsigned char* flags = ghosts->GetPointer(0);
+  return std::any_of(flags, flags + ghosts->GetNumberOfTuples(),
+    [](unsigned char f) { return (f & vtkDataSetAttributes::DUPLICATEPOINT) != 0; });
+}
+
 // The settings that must be the same on every rank: they decide which
 // collective calls an execution makes (UseOwnedExtent, AutomaticRange), the
 // length of the count reduction (NumberOfBins) and what the summed bins mean
@@ -168,7 +190,7 @@ bool vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInform
   // One collective, the first of every execution whatever the settings: do
   // the settings agree (MIN of each and of its negation: equal everywhere iff
   // min == max), and does every rank hold the whole volume with no ghost
-  // flags? Then no piece was produced (the producer ignored the request, or
+  // layer? Then no piece was produced (the producer ignored the request, or
   // the same image was given to every rank) and the ranks split the volume
   // among themselves as the extent translator would.
   double settings[NumberOfSettings] = {};
@@ -184,8 +206,7 @@ bool vtkPETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInform
   settings[FeatureSpaceMode] = this->FeatureSpace->GetMode();
   double local[1 + 2 * NumberOfSettings], reduced[1 + 2 * NumberOfSettings];
   local[0] = 0.0;
-  if (!this->UseOwnedExtent && input && input->GetNumberOfPoints() > 0 &&
-    !input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+  if (!this->UseOwnedExtent && input && input->GetNumberOfPoints() > 0 && !HasDuplicatePoints(input))
   {
     const int* e = input->GetExtent();
     local[0] = std::equal(e, e + 6, whole) ? 1.0 : 0.0;

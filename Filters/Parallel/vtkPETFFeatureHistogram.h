@@ -32,10 +32,12 @@
  * its piece with a vtkGhostType layer. What each rank bins is decided in
  * ComputeBinnedExtent, from the piece itself (ComputeOwnedExtent), never
  * written into the filter's settings: a user OwnedExtent (UseOwnedExtent on)
- * is used as given; when every rank holds the whole volume without ghost
- * flags (a producer that ignores piece requests, e.g. SetInputData of the
- * same image on every rank) each rank bins the extent translator's piece
- * of its rank, so every voxel is still counted once.
+ * is used as given; when every rank holds the whole volume without
+ * DUPLICATEPOINT ghost flags (a producer that ignores piece requests, e.g.
+ * SetInputData of the same image on every rank; a vtkGhostType array that
+ * only blanks points with HIDDENPOINT does not make a piece) each rank bins
+ * the extent translator's piece of its rank, so every voxel is still
+ * counted once.
  *
  * The settings must be the same on every rank: UseOwnedExtent and
  * AutomaticRange decide which collective calls an execution makes,

@@ -11,6 +11,8 @@
 //   another order);
 // - the same image given whole to every rank (SetInputData: the producer
 //   ignores the piece request): counts still serial, not N-fold;
+// - the same, with a vtkGhostType array that only blanks points
+//   (HIDDENPOINT): still recognised as replicated, counts serial;
 // - pieces made by hand with vtkGhostType layers and the last rank empty:
 //   every rank, the empty one too, gets the serial counts (automatic and user
 //   ranges) and, through vtkPGMMHistogramFilter, the serial ETF set;
@@ -266,6 +268,40 @@ void TestReplicatedInput()
     "the whole volume on every rank: counts equal serial (not N-fold) on every rank");
 }
 
+// The whole volume on every rank with a vtkGhostType array that only blanks
+// points (HIDDENPOINT, no DUPLICATEPOINT ghost layer): still the whole volume
+// on every rank, binned once, the hidden points left out as in serial.
+void TestReplicatedBlankedInput()
+{
+  vtkSmartPointer<vtkImageData> volume = Volume(Whole, Whole, false);
+  vtkNew<vtkUnsignedCharArray> blanking;
+  blanking->SetName(vtkDataSetAttributes::GhostArrayName());
+  blanking->SetNumberOfTuples(volume->GetNumberOfPoints());
+  vtkIdType hidden = 0;
+  for (vtkIdType p = 0; p < volume->GetNumberOfPoints(); ++p)
+  {
+    const bool hide = p % 7 == 3;
+    blanking->SetValue(p, hide ? vtkDataSetAttributes::HIDDENPOINT : 0);
+    hidden += hide ? 1 : 0;
+  }
+  volume->GetPointData()->AddArray(blanking);
+  vtkNew<vtkETFFeatureHistogram> serial;
+  serial->SetInputData(volume);
+  serial->SetNumberOfBins(40, 30);
+  serial->Update();
+  vtkNew<vtkPETFFeatureHistogram> parallel;
+  parallel->SetInputData(volume);
+  parallel->SetNumberOfBins(40, 30);
+  parallel->Update();
+  const std::vector<double> reference = Counts(serial->GetOutput());
+  const std::vector<double> counts = Counts(parallel->GetOutput());
+  etf_test::Check(Total(reference) == static_cast<double>(volume->GetNumberOfPoints() - hidden),
+    "serial: the HIDDENPOINT points are left out", Total(reference), static_cast<double>(volume->GetNumberOfPoints() - hidden));
+  etf_test::Check(OnEveryRank(!counts.empty() && counts == reference),
+    "the whole volume with HIDDENPOINT blanking on every rank: counts equal serial (not N-fold) on every rank",
+    Total(counts), Total(reference));
+}
+
 void TestHandPieces()
 {
   for (bool fixedRange : { false, true })
@@ -453,6 +489,7 @@ int main(int argc, char* argv[])
   TestPipeline(alongY, 1);
   TestPipeline(alongZ, 2);
   TestReplicatedInput();
+  TestReplicatedBlankedInput();
   TestHandPieces();
   TestHandPiecesFit();
   TestErrorOnOneRank();
