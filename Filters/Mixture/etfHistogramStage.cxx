@@ -106,12 +106,8 @@ bool HistogramStage::Update(vtkImageData* input, vtkInformation* arrayInformatio
     this->Histogram->SetInputArrayToProcess(0, arrayInformation);
     this->ArrayInformationTime = arrayInformation->GetMTime();
   }
-  // The pipeline counts a failed execution as up to date: run it again, so
-  // that its error is reported again rather than an empty histogram.
-  if (this->Histogram->GetOutput()->GetNumberOfPoints() == 0)
-  {
-    this->Histogram->Modified();
-  }
+  // A failed histogram marks its outputs DATA_NOT_GENERATED: this Update
+  // executes it again (its error reported again), on every piece alike.
   this->Histogram->Update();
   if (!this->Errors.empty() || this->Histogram->GetOutput()->GetNumberOfPoints() == 0)
   {

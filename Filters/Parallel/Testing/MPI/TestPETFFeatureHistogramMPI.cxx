@@ -20,7 +20,8 @@
 //   array has the wrong type) is an error on every rank, with empty outputs,
 //   no hang (SIGALRM aborts a hung run after 100 s; ctest's TIMEOUT too), for
 //   the histogram and for the mixture filter; after the bad piece is fixed,
-//   the next Update on every rank gives the serial result again;
+//   the next Update on every rank gives the serial result again (the mixture
+//   filter: the serial ETF set);
 // - a setting that decides the collective calls or the bins (NumberOfBins,
 //   UseOwnedExtent, AutomaticRange) differs on one rank: one error naming it
 //   on every rank, empty outputs, no hang; fixed, the next Update is serial.
@@ -393,15 +394,20 @@ void TestErrorOnOneRank()
       "after the fix, the next Update gives serial counts on every rank", kind);
   }
 
-  // The mixture filter: the histogram's error on one rank fails the fit on every rank.
+  // The mixture filter: the histogram's error on one rank fails the fit on
+  // every rank, and after the fix the next Update fits the serial set on
+  // every rank (the failed histogram and fit re-execute everywhere).
   vtkSmartPointer<vtkImageData> piece = HandPiece();
   if (Rank == bad)
   {
     piece->GetPointData()->GetScalars()->SetName("other");
   }
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(piece);
+  producer->SetWholeExtent(const_cast<int*>(Whole));
   vtkNew<vtkPGMMHistogramFilter> fit;
   fit->SetFeatureArray(0, "density", 0);
-  fit->SetInputData(piece);
+  fit->SetInputConnection(producer->GetOutputPort());
   ConfigureFit(fit);
   vtkNew<etf_test::MessageObserver> messages, executive;
   messages->Observe(fit);
@@ -410,6 +416,20 @@ void TestErrorOnOneRank()
   etf_test::Check(OnEveryRank(messages->GetErrors() >= 1 && executive->GetErrors() == 1 &&
                     fit->GetTransferFunction()->GetNumberOfFunctions() == 0),
     "the mixture filter: an error on one rank is an error on every rank");
+  if (Rank == bad)
+  {
+    producer->SetOutput(HandPiece());
+  }
+  messages->Reset();
+  executive->Reset();
+  fit->Update();
+  vtkNew<vtkGMMHistogramFilter> serial;
+  serial->SetInputData(Volume(Whole, Whole, false));
+  ConfigureFit(serial);
+  serial->Update();
+  etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && executive->GetErrors() == 0 &&
+                    SameSet(fit->GetTransferFunction(), serial->GetTransferFunction(), 1e-9)),
+    "the mixture filter: after the fix, the next Update fits the serial set on every rank");
 }
 
 // A setting that decides the collective calls or the bins differs on one
