@@ -605,6 +605,17 @@ vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
 }
 
+void vtkETFFeatureHistogram::TakePartWithoutInput()
+{
+  // As RequestData with no input: the binned extent (the first collective),
+  // then the failure ("No input image" in Execute) shared.
+  int binned[6];
+  if (this->ComputeBinnedExtent(nullptr, nullptr, binned))
+  {
+    this->AllPiecesSucceeded(false);
+  }
+}
+
 bool vtkETFFeatureHistogram::ReduceFeatureRange(double*, double*, std::int64_t&)
 {
   return true;

@@ -209,6 +209,16 @@ public:
   /** The weighted samples of port 1. */
   vtkTable* GetSamplesOutput();
 
+  /**
+   * For a filter that runs this histogram inside its own execution and has
+   * no input image on this piece (vtkGMMHistogramFilter): makes the
+   * collective calls of an execution that fails for want of an input, so
+   * that in a distributed subclass every other piece fails with this one
+   * instead of waiting in a reduction. The caller reports the missing input.
+   * Serial: does nothing.
+   */
+  void TakePartWithoutInput();
+
   /** Includes the feature space's MTime. */
   vtkMTimeType GetMTime() override;
 

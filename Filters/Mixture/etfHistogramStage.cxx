@@ -91,6 +91,14 @@ void HistogramStage::SetHistogram(vtkETFFeatureHistogram* histogram)
 
 HistogramStage::~HistogramStage() = default;
 
+void HistogramStage::TakePartWithoutInput()
+{
+  this->Errors.clear();
+  this->Warnings.clear();
+  this->CopiedInput = nullptr;
+  this->Histogram->TakePartWithoutInput();
+}
+
 bool HistogramStage::Update(vtkImageData* input, vtkInformation* arrayInformation)
 {
   this->Errors.clear();

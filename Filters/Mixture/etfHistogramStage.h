@@ -42,6 +42,11 @@ public:
   /// arrayInformation, the owner's input array 0). False when it failed;
   /// errors and warnings hold the histogram's messages either way.
   bool Update(vtkImageData* input, vtkInformation* arrayInformation);
+  /// For an owner without input on this piece: the histogram takes part in
+  /// the distributed agreement as a failed piece (see
+  /// vtkETFFeatureHistogram::TakePartWithoutInput); its messages are kept
+  /// in errors and warnings. The next Update copies its input again.
+  void TakePartWithoutInput();
   const std::vector<std::string>& GetErrors() const { return this->Errors; }
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
 

@@ -498,13 +498,19 @@ int vtkGMMHistogramFilter::RequestData(
   table->Initialize();
   set->Initialize();
   this->MeanLogLikelihood = 0.0;
-  if (!input)
+  // The histogram's messages are this filter's. Without an input the
+  // histogram still takes part in the agreement of a distributed histogram
+  // (vtkPGMMHistogramFilter), as a failed piece: the other pieces fail with
+  // this one instead of waiting for it.
+  bool histogram = false;
+  if (input)
   {
-    vtkErrorMacro("No input image.");
-    return 0;
+    histogram = this->Impl->Stage.Update(input, this->GetInputArrayInformation(0));
   }
-  // The histogram's messages are this filter's.
-  const bool histogram = this->Impl->Stage.Update(input, this->GetInputArrayInformation(0));
+  else
+  {
+    this->Impl->Stage.TakePartWithoutInput();
+  }
   for (const std::string& warning : this->Impl->Stage.GetWarnings())
   {
     vtkWarningMacro(<< warning);
@@ -512,6 +518,10 @@ int vtkGMMHistogramFilter::RequestData(
   for (const std::string& error : this->Impl->Stage.GetErrors())
   {
     vtkErrorMacro(<< error);
+  }
+  if (!input)
+  {
+    vtkErrorMacro("No input image.");
   }
   if (!histogram)
   {

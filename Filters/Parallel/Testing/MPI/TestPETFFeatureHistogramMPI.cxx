@@ -24,7 +24,9 @@
 //   filter: the serial ETF set);
 // - a setting that decides the collective calls or the bins (NumberOfBins,
 //   UseOwnedExtent, AutomaticRange) differs on one rank: one error naming it
-//   on every rank, empty outputs, no hang; fixed, the next Update is serial.
+//   on every rank, empty outputs, no hang; fixed, the next Update is serial;
+// - one rank's mixture filter executes without input: every rank fails, no
+//   hang; with the input back, the next Update fits the serial set.
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -35,8 +37,11 @@
 #include "vtkFloatArray.h"
 #include "vtkGMMHistogramFilter.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPETFFeatureHistogram.h"
 #include "vtkPGMMHistogramFilter.h"
 #include "vtkPointData.h"
@@ -432,6 +437,70 @@ void TestErrorOnOneRank()
     "the mixture filter: after the fix, the next Update fits the serial set on every rank");
 }
 
+// vtkPGMMHistogramFilter whose RequestData runs as the executive would call
+// it, but with no input data object (the filter's "No input image" path,
+// which a pipeline reaches only through a broken producer).
+class NoInputFit : public vtkPGMMHistogramFilter
+{
+public:
+  static NoInputFit* New();
+  vtkTypeMacro(NoInputFit, vtkPGMMHistogramFilter);
+  int ExecuteWithoutInput()
+  {
+    this->UpdateDataObject(); // the output data objects exist
+    vtkNew<vtkInformation> request;
+    vtkNew<vtkInformationVector> data, model;
+    data->SetNumberOfInformationObjects(1); // a connection without a data object
+    vtkInformationVector* inputs[2] = { data, model };
+    return this->RequestData(request, inputs, this->GetExecutive()->GetOutputInformation());
+  }
+};
+vtkStandardNewMacro(NoInputFit);
+
+// One rank's mixture filter executes without input: it takes part in the
+// histogram's agreement as a failed piece, so every rank fails (no hang);
+// with its input back, the next Update fits the serial set on every rank.
+void TestNoInputOnOneRank()
+{
+  const int missing = Ranks > 2 ? 1 : 0;
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(HandPiece());
+  producer->SetWholeExtent(const_cast<int*>(Whole));
+  vtkNew<NoInputFit> fit;
+  fit->SetFeatureArray(0, "density", 0);
+  fit->SetInputConnection(producer->GetOutputPort());
+  ConfigureFit(fit);
+  vtkNew<etf_test::MessageObserver> messages, executive;
+  messages->Observe(fit);
+  executive->Observe(fit->GetExecutive());
+  int result = 0;
+  if (Rank == missing)
+  {
+    result = fit->ExecuteWithoutInput();
+  }
+  else
+  {
+    fit->Update();
+    result = fit->GetTransferFunction()->GetNumberOfFunctions() > 0 ? 1 : 0;
+  }
+  const bool told = Rank == missing ? messages->LastContains("No input image") : messages->LastContains("another piece");
+  std::cout << "rank " << Rank << " without input on rank " << missing << ": " << messages->GetErrors()
+            << " error(s), last: "
+            << messages->GetLast().substr(messages->GetLast().find("): ") == std::string::npos ? 0 : messages->GetLast().find("): ") + 3);
+  etf_test::Check(OnEveryRank(result == 0 && messages->GetErrors() >= 1 && fit->GetTransferFunction()->GetNumberOfFunctions() == 0),
+    "a rank without input: the mixture filter fails on every rank");
+  etf_test::Check(OnEveryRank(told), "the rank without input says so, the others that another piece failed");
+
+  messages->Reset();
+  fit->Update(); // the others re-execute (they failed), the rank without input executes for the first time
+  vtkNew<vtkGMMHistogramFilter> serial;
+  serial->SetInputData(Volume(Whole, Whole, false));
+  ConfigureFit(serial);
+  serial->Update();
+  etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && SameSet(fit->GetTransferFunction(), serial->GetTransferFunction(), 1e-9)),
+    "with the input back, the next Update fits the serial set on every rank");
+}
+
 // A setting that decides the collective calls or the bins differs on one
 // rank: one clear error on every rank naming it, empty outputs, no hang;
 // after the setting is fixed the next Update gives the serial counts.
@@ -514,6 +583,7 @@ int main(int argc, char* argv[])
   TestHandPiecesFit();
   TestErrorOnOneRank();
   TestSettingsDiffer();
+  TestNoInputOnOneRank();
   int failures = etf_test::FailureCount(), any = 0;
   controller->AllReduce(&failures, &any, 1, vtkCommunicator::MAX_OP);
   if (Rank == 0)
