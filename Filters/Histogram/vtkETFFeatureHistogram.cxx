@@ -73,13 +73,11 @@ struct vtkETFFeatureHistogram::Internals
   // another did not, every piece stops here.
   static bool AllPiecesReady(vtkETFFeatureHistogram* self, Result& r)
   {
-    if (self->AllPiecesSucceeded(true))
+    if (self->AgreeAllPiecesSucceeded(true))
     {
       return true;
     }
     r.FailureShared = true;
-    vtkErrorWithObjectMacro(self, "The histogram failed on another piece of the distributed volume (its error is "
-                                  "reported there): no histogram on any piece.");
     return false;
   }
 
@@ -135,14 +133,10 @@ struct vtkETFFeatureHistogram::Internals
     return true;
   }
 
-  // After binning: the counts of all pieces (ReduceHistogram), once every
-  // piece got here.
+  // After binning: the counts of all pieces (ReduceHistogram, which agrees
+  // first that every piece got here, in one call with its own preparation).
   static bool ReduceCounts(vtkETFFeatureHistogram* self, Result& r)
   {
-    if (!AllPiecesReady(self, r))
-    {
-      return false;
-    }
     if (!self->ReduceHistogram(r.Table.Counts.data(), r.Table.Sums.data(),
           static_cast<std::int64_t>(r.Table.Counts.size()), r.Table.Skipped, r.Table.OutOfRange))
     {
@@ -611,6 +605,17 @@ vtkTable* vtkETFFeatureHistogram::GetSamplesOutput()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
 }
 
+void vtkETFFeatureHistogram::TakePartWithoutInput()
+{
+  // As RequestData with no input: the binned extent (the first collective),
+  // then the failure ("No input image" in Execute) shared.
+  int binned[6];
+  if (this->ComputeBinnedExtent(nullptr, nullptr, binned))
+  {
+    this->AllPiecesSucceeded(false);
+  }
+}
+
 bool vtkETFFeatureHistogram::ReduceFeatureRange(double*, double*, std::int64_t&)
 {
   return true;
@@ -680,7 +685,21 @@ bool vtkETFFeatureHistogram::AllPiecesSucceeded(bool thisPieceSucceeded)
   return thisPieceSucceeded;
 }
 
-void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])
+bool vtkETFFeatureHistogram::AgreeAllPiecesSucceeded(bool thisPieceSucceeded)
+{
+  if (this->AllPiecesSucceeded(thisPieceSucceeded))
+  {
+    return true;
+  }
+  if (thisPieceSucceeded)
+  {
+    vtkErrorMacro("The histogram failed on another piece of the distributed volume (its error is "
+                  "reported there): no histogram on any piece.");
+  }
+  return false;
+}
+
+bool vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInformation*, int extent[6])
 {
   const int none[6] = { 0, -1, 0, -1, 0, -1 };
   if (this->UseOwnedExtent)
@@ -695,6 +714,7 @@ void vtkETFFeatureHistogram::ComputeBinnedExtent(vtkImageData* input, vtkInforma
   {
     std::copy_n(none, 6, extent);
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -748,18 +768,23 @@ int vtkETFFeatureHistogram::RequestData(
   this->ReusedFeatures = false;
   // First, on every piece whatever follows (a distributed subclass may reduce here).
   int binned[6];
-  this->ComputeBinnedExtent(input, inputVector[0]->GetInformationObject(0), binned);
-
   Internals::Result result;
   bool ok = false;
-  try
+  if (!this->ComputeBinnedExtent(input, inputVector[0]->GetInformationObject(0), binned))
   {
-    ok = Internals::Execute(this, input, inputVector, binned, result, image, samples);
+    result.FailureShared = true; // every piece knows (and reported) it
   }
-  catch (const std::bad_alloc&)
+  else
   {
-    vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
-                                                      << " bins; use fewer bins.");
+    try
+    {
+      ok = Internals::Execute(this, input, inputVector, binned, result, image, samples);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Out of memory for a histogram of " << this->NumberOfBins[0] << " x " << this->NumberOfBins[1]
+                                                        << " bins; use fewer bins.");
+    }
   }
   if (!ok && !result.FailureShared)
   {

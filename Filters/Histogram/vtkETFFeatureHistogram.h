@@ -57,8 +57,13 @@
  * an owned extent outside the input, running out of memory) must not leave
  * the others waiting in a reduction: before each reduction and at the end
  * every piece calls AllPiecesSucceeded (a distributed subclass reduces the
- * flag), and a piece that failed calls it once more with false, so that
- * every piece ends the execution with an error together.
+ * flag; ReduceHistogram makes that agreement itself), and a piece that
+ * failed calls it once more with false, so that every piece ends the
+ * execution with an error together. The settings that decide which
+ * reductions run and what they add up (UseOwnedExtent, AutomaticRange,
+ * Range, NumberOfBins, GhostPointMask, the feature-space mode) must be the
+ * same on every piece: a distributed subclass checks that in
+ * ComputeBinnedExtent (vtkPETFFeatureHistogram does).
  */
 #ifndef vtkETFFeatureHistogram_h
 #define vtkETFFeatureHistogram_h
@@ -204,6 +209,16 @@ public:
   /** The weighted samples of port 1. */
   vtkTable* GetSamplesOutput();
 
+  /**
+   * For a filter that runs this histogram inside its own execution and has
+   * no input image on this piece (vtkGMMHistogramFilter): makes the
+   * collective calls of an execution that fails for want of an input, so
+   * that in a distributed subclass every other piece fails with this one
+   * instead of waiting in a reduction. The caller reports the missing input.
+   * Serial: does nothing.
+   */
+  void TakePartWithoutInput();
+
   /** Includes the feature space's MTime. */
   vtkMTimeType GetMTime() override;
 
@@ -227,32 +242,48 @@ protected:
   virtual bool ReduceFeatureRange(double minimum[2], double maximum[2], std::int64_t& valid);
   /**
    * Called with this piece's counts and per-bin feature sums (2 per bin) and
-   * its skipped and out-of-range counts after binning; a distributed
-   * subclass sums them over all pieces (the sums in a fixed piece order, to
-   * stay reproducible). Returns false to fail the execution (after reporting
-   * why with vtkErrorMacro). Serial: true.
+   * its skipped and out-of-range counts after binning, by every piece that
+   * got there without an error; a piece that failed before calls
+   * AllPiecesSucceeded(false) instead. A distributed subclass first agrees
+   * with AgreeAllPiecesSucceeded (true when its preparation succeeded;
+   * this matches the failed pieces' call) and then sums them over all
+   * pieces (the sums in a fixed piece order, to stay reproducible). Returns
+   * false to fail the execution (after reporting why with vtkErrorMacro).
+   * Serial: true.
    */
   virtual bool ReduceHistogram(std::int64_t* counts, double* sums, std::int64_t bins, std::int64_t& skipped,
     std::int64_t& outOfRange);
   /**
    * Called by every piece, with whether it got here without an error, right
-   * before each reduction hook (ReduceFeatureRange when a range is automatic,
-   * ReduceHistogram) and once after the outputs are filled; a piece that
-   * fails anywhere calls it once more with false, unless a call already
-   * returned false. Returns whether every piece succeeded; when false the
-   * execution ends with an error on every piece, with no further hook
-   * called. A reduction hook that returns false must have failed on every
-   * piece alike. Serial: returns thisPieceSucceeded.
+   * before ReduceFeatureRange (when a range is automatic) and once after the
+   * outputs are filled; a piece that fails anywhere calls it once more with
+   * false, unless a call already returned false. ReduceHistogram makes this
+   * agreement itself, as its first collective (AgreeAllPiecesSucceeded), so
+   * that its own preparation (e.g. buffers that may fail to allocate) is
+   * agreed on in the same call. Returns whether every piece succeeded; when
+   * false the execution ends with an error on every piece, with no further
+   * hook called. A reduction hook that returns false must have failed on
+   * every piece alike. Serial: returns thisPieceSucceeded.
    */
   virtual bool AllPiecesSucceeded(bool thisPieceSucceeded);
+  /**
+   * AllPiecesSucceeded(thisPieceSucceeded) and, where this piece succeeded
+   * but another did not, the error that says so (the other piece reports
+   * its own). For a reduction hook's own agreement.
+   */
+  bool AgreeAllPiecesSucceeded(bool thisPieceSucceeded);
   /**
    * The extent whose points this execution bins, in the input's structured
    * coordinates (the OwnedExtent rules apply: inside the input's extent, or
    * empty). Called once per execution on every piece, first of all, input
-   * null or not (a distributed subclass may make a collective call here).
-   * Serial: OwnedExtent when UseOwnedExtent is on, else the input's extent.
+   * null or not (a distributed subclass makes a collective call here, e.g.
+   * to check that the settings agree). Returns false when the execution
+   * cannot go on on any piece (it must then return false on every piece
+   * alike, after reporting why with vtkErrorMacro): the execution fails
+   * with no further hook called. Serial: true, with OwnedExtent when
+   * UseOwnedExtent is on, else the input's extent.
    */
-  virtual void ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]);
+  virtual bool ComputeBinnedExtent(vtkImageData* input, vtkInformation* inputInfo, int extent[6]);
 
   int NumberOfBins[2] = { 256, 256 };
   bool AutomaticRange[2] = { true, true };

@@ -11,6 +11,8 @@
 //   another order);
 // - the same image given whole to every rank (SetInputData: the producer
 //   ignores the piece request): counts still serial, not N-fold;
+// - the same, with a vtkGhostType array that only blanks points
+//   (HIDDENPOINT): still recognised as replicated, counts serial;
 // - pieces made by hand with vtkGhostType layers and the last rank empty:
 //   every rank, the empty one too, gets the serial counts (automatic and user
 //   ranges) and, through vtkPGMMHistogramFilter, the serial ETF set;
@@ -18,7 +20,13 @@
 //   array has the wrong type) is an error on every rank, with empty outputs,
 //   no hang (SIGALRM aborts a hung run after 100 s; ctest's TIMEOUT too), for
 //   the histogram and for the mixture filter; after the bad piece is fixed,
-//   the next Update on every rank gives the serial result again.
+//   the next Update on every rank gives the serial result again (the mixture
+//   filter: the serial ETF set);
+// - a setting that decides the collective calls or the bins (NumberOfBins,
+//   UseOwnedExtent, AutomaticRange) differs on one rank: one error naming it
+//   on every rank, empty outputs, no hang; fixed, the next Update is serial;
+// - one rank's mixture filter executes without input: every rank fails, no
+//   hang; with the input back, the next Update fits the serial set.
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -29,8 +37,11 @@
 #include "vtkFloatArray.h"
 #include "vtkGMMHistogramFilter.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPETFFeatureHistogram.h"
 #include "vtkPGMMHistogramFilter.h"
 #include "vtkPointData.h"
@@ -263,6 +274,40 @@ void TestReplicatedInput()
     "the whole volume on every rank: counts equal serial (not N-fold) on every rank");
 }
 
+// The whole volume on every rank with a vtkGhostType array that only blanks
+// points (HIDDENPOINT, no DUPLICATEPOINT ghost layer): still the whole volume
+// on every rank, binned once, the hidden points left out as in serial.
+void TestReplicatedBlankedInput()
+{
+  vtkSmartPointer<vtkImageData> volume = Volume(Whole, Whole, false);
+  vtkNew<vtkUnsignedCharArray> blanking;
+  blanking->SetName(vtkDataSetAttributes::GhostArrayName());
+  blanking->SetNumberOfTuples(volume->GetNumberOfPoints());
+  vtkIdType hidden = 0;
+  for (vtkIdType p = 0; p < volume->GetNumberOfPoints(); ++p)
+  {
+    const bool hide = p % 7 == 3;
+    blanking->SetValue(p, hide ? vtkDataSetAttributes::HIDDENPOINT : 0);
+    hidden += hide ? 1 : 0;
+  }
+  volume->GetPointData()->AddArray(blanking);
+  vtkNew<vtkETFFeatureHistogram> serial;
+  serial->SetInputData(volume);
+  serial->SetNumberOfBins(40, 30);
+  serial->Update();
+  vtkNew<vtkPETFFeatureHistogram> parallel;
+  parallel->SetInputData(volume);
+  parallel->SetNumberOfBins(40, 30);
+  parallel->Update();
+  const std::vector<double> reference = Counts(serial->GetOutput());
+  const std::vector<double> counts = Counts(parallel->GetOutput());
+  etf_test::Check(Total(reference) == static_cast<double>(volume->GetNumberOfPoints() - hidden),
+    "serial: the HIDDENPOINT points are left out", Total(reference), static_cast<double>(volume->GetNumberOfPoints() - hidden));
+  etf_test::Check(OnEveryRank(!counts.empty() && counts == reference),
+    "the whole volume with HIDDENPOINT blanking on every rank: counts equal serial (not N-fold) on every rank",
+    Total(counts), Total(reference));
+}
+
 void TestHandPieces()
 {
   for (bool fixedRange : { false, true })
@@ -354,15 +399,20 @@ void TestErrorOnOneRank()
       "after the fix, the next Update gives serial counts on every rank", kind);
   }
 
-  // The mixture filter: the histogram's error on one rank fails the fit on every rank.
+  // The mixture filter: the histogram's error on one rank fails the fit on
+  // every rank, and after the fix the next Update fits the serial set on
+  // every rank (the failed histogram and fit re-execute everywhere).
   vtkSmartPointer<vtkImageData> piece = HandPiece();
   if (Rank == bad)
   {
     piece->GetPointData()->GetScalars()->SetName("other");
   }
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(piece);
+  producer->SetWholeExtent(const_cast<int*>(Whole));
   vtkNew<vtkPGMMHistogramFilter> fit;
   fit->SetFeatureArray(0, "density", 0);
-  fit->SetInputData(piece);
+  fit->SetInputConnection(producer->GetOutputPort());
   ConfigureFit(fit);
   vtkNew<etf_test::MessageObserver> messages, executive;
   messages->Observe(fit);
@@ -371,6 +421,139 @@ void TestErrorOnOneRank()
   etf_test::Check(OnEveryRank(messages->GetErrors() >= 1 && executive->GetErrors() == 1 &&
                     fit->GetTransferFunction()->GetNumberOfFunctions() == 0),
     "the mixture filter: an error on one rank is an error on every rank");
+  if (Rank == bad)
+  {
+    producer->SetOutput(HandPiece());
+  }
+  messages->Reset();
+  executive->Reset();
+  fit->Update();
+  vtkNew<vtkGMMHistogramFilter> serial;
+  serial->SetInputData(Volume(Whole, Whole, false));
+  ConfigureFit(serial);
+  serial->Update();
+  etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && executive->GetErrors() == 0 &&
+                    SameSet(fit->GetTransferFunction(), serial->GetTransferFunction(), 1e-9)),
+    "the mixture filter: after the fix, the next Update fits the serial set on every rank");
+}
+
+// vtkPGMMHistogramFilter whose RequestData runs as the executive would call
+// it, but with no input data object (the filter's "No input image" path,
+// which a pipeline reaches only through a broken producer).
+class NoInputFit : public vtkPGMMHistogramFilter
+{
+public:
+  static NoInputFit* New();
+  vtkTypeMacro(NoInputFit, vtkPGMMHistogramFilter);
+  int ExecuteWithoutInput()
+  {
+    this->UpdateDataObject(); // the output data objects exist
+    vtkNew<vtkInformation> request;
+    vtkNew<vtkInformationVector> data, model;
+    data->SetNumberOfInformationObjects(1); // a connection without a data object
+    vtkInformationVector* inputs[2] = { data, model };
+    return this->RequestData(request, inputs, this->GetExecutive()->GetOutputInformation());
+  }
+};
+vtkStandardNewMacro(NoInputFit);
+
+// One rank's mixture filter executes without input: it takes part in the
+// histogram's agreement as a failed piece, so every rank fails (no hang);
+// with its input back, the next Update fits the serial set on every rank.
+void TestNoInputOnOneRank()
+{
+  const int missing = Ranks > 2 ? 1 : 0;
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(HandPiece());
+  producer->SetWholeExtent(const_cast<int*>(Whole));
+  vtkNew<NoInputFit> fit;
+  fit->SetFeatureArray(0, "density", 0);
+  fit->SetInputConnection(producer->GetOutputPort());
+  ConfigureFit(fit);
+  vtkNew<etf_test::MessageObserver> messages, executive;
+  messages->Observe(fit);
+  executive->Observe(fit->GetExecutive());
+  int result = 0;
+  if (Rank == missing)
+  {
+    result = fit->ExecuteWithoutInput();
+  }
+  else
+  {
+    fit->Update();
+    result = fit->GetTransferFunction()->GetNumberOfFunctions() > 0 ? 1 : 0;
+  }
+  const bool told = Rank == missing ? messages->LastContains("No input image") : messages->LastContains("another piece");
+  std::cout << "rank " << Rank << " without input on rank " << missing << ": " << messages->GetErrors()
+            << " error(s), last: "
+            << messages->GetLast().substr(messages->GetLast().find("): ") == std::string::npos ? 0 : messages->GetLast().find("): ") + 3);
+  etf_test::Check(OnEveryRank(result == 0 && messages->GetErrors() >= 1 && fit->GetTransferFunction()->GetNumberOfFunctions() == 0),
+    "a rank without input: the mixture filter fails on every rank");
+  etf_test::Check(OnEveryRank(told), "the rank without input says so, the others that another piece failed");
+
+  messages->Reset();
+  fit->Update(); // the others re-execute (they failed), the rank without input executes for the first time
+  vtkNew<vtkGMMHistogramFilter> serial;
+  serial->SetInputData(Volume(Whole, Whole, false));
+  ConfigureFit(serial);
+  serial->Update();
+  etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && SameSet(fit->GetTransferFunction(), serial->GetTransferFunction(), 1e-9)),
+    "with the input back, the next Update fits the serial set on every rank");
+}
+
+// A setting that decides the collective calls or the bins differs on one
+// rank: one clear error on every rank naming it, empty outputs, no hang;
+// after the setting is fixed the next Update gives the serial counts.
+void TestSettingsDiffer()
+{
+  const int odd = Ranks > 2 ? 1 : 0; // a rank that holds points
+  const char* names[3] = { "NumberOfBins[0]", "UseOwnedExtent", "AutomaticRange[0]" };
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    vtkSmartPointer<vtkImageData> piece = HandPiece();
+    vtkNew<vtkPETFFeatureHistogram> parallel;
+    parallel->SetInputData(piece);
+    parallel->SetGlobalExtent(const_cast<int*>(Whole));
+    parallel->SetNumberOfBins(40, 30);
+    if (Rank == odd && kind == 0)
+    {
+      parallel->SetNumberOfBins(41, 30);
+    }
+    if (Rank == odd && kind == 1)
+    {
+      int owned[6];
+      vtkPETFFeatureHistogram::ComputeOwnedExtent(piece, Whole, owned);
+      parallel->SetOwnedExtent(owned); // its own points: right alone, but the others make another collective call
+      parallel->UseOwnedExtentOn();
+    }
+    if (Rank == odd && kind == 2)
+    {
+      parallel->SetRange(0, 0.0, 120.0);
+    }
+    vtkNew<etf_test::MessageObserver> messages, executive;
+    messages->Observe(parallel);
+    executive->Observe(parallel->GetExecutive());
+    parallel->Update();
+    const bool failed = messages->GetErrors() == 1 && executive->GetErrors() == 1 &&
+      parallel->GetOutput()->GetNumberOfPoints() == 0 && parallel->GetSamplesOutput()->GetNumberOfRows() == 0;
+    const bool told = messages->LastContains("settings differ") && messages->LastContains(names[kind]);
+    std::cout << "rank " << Rank << " settings case " << kind << ": " << messages->GetErrors() << " error(s), last: "
+              << messages->GetLast().substr(messages->GetLast().find("): ") == std::string::npos ? 0 : messages->GetLast().find("): ") + 3);
+    etf_test::Check(OnEveryRank(failed), "a setting differs on one rank: one error and empty outputs on every rank", kind);
+    etf_test::Check(OnEveryRank(told), "every rank's error says which setting differs", kind);
+
+    if (Rank == odd)
+    {
+      parallel->SetNumberOfBins(40, 30);
+      parallel->UseOwnedExtentOff();
+      parallel->SetAutomaticRange(0, true);
+    }
+    messages->Reset();
+    parallel->Update();
+    const std::vector<double> counts = Counts(parallel->GetOutput());
+    etf_test::Check(OnEveryRank(messages->GetErrors() == 0 && !counts.empty() && counts == SerialCounts(false)),
+      "after the setting is fixed, the next Update gives serial counts on every rank", kind);
+  }
 }
 } // namespace
 
@@ -395,9 +578,12 @@ int main(int argc, char* argv[])
   TestPipeline(alongY, 1);
   TestPipeline(alongZ, 2);
   TestReplicatedInput();
+  TestReplicatedBlankedInput();
   TestHandPieces();
   TestHandPiecesFit();
   TestErrorOnOneRank();
+  TestSettingsDiffer();
+  TestNoInputOnOneRank();
   int failures = etf_test::FailureCount(), any = 0;
   controller->AllReduce(&failures, &any, 1, vtkCommunicator::MAX_OP);
   if (Rank == 0)
