@@ -30,12 +30,13 @@
         <Documentation>Analytic: exact segment integral (erf); Numerical: tabulated erf; Point Sampled: the ETF sum at each sample; Adaptive (the mapper's default): the erf closed form only where an ETF is narrow against the feature change across a step, one midpoint evaluation elsewhere.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GradientMagnitudeSource" label="Gradient Magnitude"
-                         command="SetGradientMagnitudeSource" number_of_elements="1" default_values="0">
+                         command="SetGradientMagnitudeSource" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Computed Per Sample"/>
           <Entry value="1" text="Uploaded Per Voxel"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>Computed Per Sample: six more texture fetches a sample (the magnitude of the interpolated gradient). Uploaded Per Voxel: the histogram's voxel gradient magnitude uploaded beside the value (one fetch a sample, faster, 8 bytes a voxel on the GPU).</Documentation>
+        <Documentation>Computed Per Sample: six more texture fetches a sample (the magnitude of the interpolated gradient). Uploaded Per Voxel: the histogram's voxel gradient magnitude uploaded beside the value (one fetch a sample, faster, 8 bytes a voxel on the GPU). Automatic (the mapper's default): Uploaded Per Voxel while that image fits in 1 GiB, Computed Per Sample beyond.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ETFSampleDistance" label="Sample Distance"
                             command="SetSampleDistance" number_of_elements="1" default_values="0">

@@ -58,7 +58,7 @@ public:
    * NUMERICAL 1, POINT_SAMPLED 2, ADAPTIVE 3: the mapper's and the XML's default).
    */
   void SetIntegrationMode(int mode);
-  /** vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource (ON_THE_FLY 0, UPLOADED 1). */
+  /** vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource (ON_THE_FLY 0, UPLOADED 1, AUTOMATIC 2). */
   void SetGradientMagnitudeSource(int source);
   /** vtkEllipsoidalGaussianVolumeMapper::SetEmptySpaceSkipping. */
   void SetEmptySpaceSkipping(bool skipping);

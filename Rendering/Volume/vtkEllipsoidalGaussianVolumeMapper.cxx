@@ -170,10 +170,10 @@ void vtkEllipsoidalGaussianVolumeMapper::SetIntegrationMode(int mode)
 //------------------------------------------------------------------------------
 void vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource(int source)
 {
-  if (source != ON_THE_FLY && source != UPLOADED)
+  if (source != ON_THE_FLY && source != UPLOADED && source != AUTOMATIC)
   {
     vtkErrorMacro(<< "SetGradientMagnitudeSource(" << source
-                  << "): not ON_THE_FLY (0) or UPLOADED (1); it stays "
+                  << "): not ON_THE_FLY (0), UPLOADED (1) or AUTOMATIC (2); it stays "
                   << this->GetGradientMagnitudeSourceAsString());
     return;
   }
@@ -187,7 +187,20 @@ void vtkEllipsoidalGaussianVolumeMapper::SetGradientMagnitudeSource(int source)
 //------------------------------------------------------------------------------
 const char* vtkEllipsoidalGaussianVolumeMapper::GetGradientMagnitudeSourceAsString()
 {
-  return this->GradientMagnitudeSource == UPLOADED ? "Uploaded" : "OnTheFly";
+  switch (this->GradientMagnitudeSource)
+  {
+    case UPLOADED:
+      return "Uploaded";
+    case AUTOMATIC:
+      return "Automatic";
+    default:
+      return "OnTheFly";
+  }
+}
+
+int vtkEllipsoidalGaussianVolumeMapper::GetRenderedGradientMagnitudeSource()
+{
+  return this->Impl->Uploaded ? UPLOADED : ON_THE_FLY;
 }
 
 //------------------------------------------------------------------------------
@@ -325,7 +338,12 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
   // blocks' boxes are [min, max] of the voxel value and |grad| over each
   // block and its margin (the two-field boxes of that image), which bound
   // the trilinear samples the shader reads.
-  impl.Uploaded = !twoFields && this->GradientMagnitudeSource == UPLOADED;
+  // AUTOMATIC: UPLOADED while its image (two float32 a voxel) fits the limit.
+  const double uploadedBytes = 8.0 * static_cast<double>(scalars->GetNumberOfTuples());
+  impl.Uploaded = !twoFields &&
+    (this->GradientMagnitudeSource == UPLOADED ||
+      (this->GradientMagnitudeSource == AUTOMATIC &&
+        uploadedBytes <= static_cast<double>(this->MaximumUploadedGradientMemory)));
   vtkImageData* boxInput = input;
   vtkDataArray* boxScalars = scalars;
   const int uploadedComponents[2] = { 0, 1 };
@@ -704,7 +722,9 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "GradientMagnitudeSource: " << this->GetGradientMagnitudeSourceAsString()
-     << "\n";
+     << " (last render: " << (impl.Uploaded ? "Uploaded" : "OnTheFly") << ")\n";
+  os << indent << "MaximumUploadedGradientMemory: " << this->MaximumUploadedGradientMemory
+     << " bytes\n";
   os << indent << "NumberOfGradientComputations: " << this->Impl->Gradient.GetNumberOfComputations() << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
   vtkEllipsoidalGaussianVolumeBlocks& blocks = impl.Skipping.GetBlocks();

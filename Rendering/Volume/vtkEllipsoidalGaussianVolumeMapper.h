@@ -238,7 +238,8 @@ public:
   enum GradientMagnitudeSources
   {
     ON_THE_FLY = 0,
-    UPLOADED = 1
+    UPLOADED = 1,
+    AUTOMATIC = 2
   };
 
   /**
@@ -259,10 +260,12 @@ public:
    * only when the input or its scalars change, never for an ETF edit (see
    * GetNumberOfGradientComputations()); a change of the source rebuilds the
    * shader once and uploads the volume. TWO_FIELDS feature spaces ignore it.
-   * Initial value: ON_THE_FLY (UPLOADED renders in 0.44-0.89x the time on
-   * the full Engine and tooth at an equal or lower error against its own
-   * reference in 15 of 16 measured cases, but as the default it moves the
-   * tooth baselines by 2.8 grey levels: Documentation/renderer.md); another
+   * AUTOMATIC: UPLOADED when its image (8 bytes a voxel) fits in
+   * MaximumUploadedGradientMemory, ON_THE_FLY otherwise (see
+   * GetRenderedGradientMagnitudeSource()). Initial value: AUTOMATIC, i.e.
+   * UPLOADED up to 1 GiB (134 million voxels, 512^3): on the full Engine at
+   * 512 x 512 ADAPTIVE then takes 0.68-0.87x the CPU time of VTK's TF_2D,
+   * against 0.94-1.28x with ON_THE_FLY (Documentation/renderer.md). Another
    * value is an error and changes nothing.
    */
   virtual void SetGradientMagnitudeSource(int source);
@@ -272,8 +275,23 @@ public:
   void SetGradientMagnitudeSourceToOnTheFly() { this->SetGradientMagnitudeSource(ON_THE_FLY); }
   /** Upload the voxel |grad| with the value (one fetch a sample). */
   void SetGradientMagnitudeSourceToUploaded() { this->SetGradientMagnitudeSource(UPLOADED); }
-  /** "OnTheFly" or "Uploaded". */
+  /** UPLOADED while its image fits in MaximumUploadedGradientMemory, else ON_THE_FLY. */
+  void SetGradientMagnitudeSourceToAutomatic() { this->SetGradientMagnitudeSource(AUTOMATIC); }
+  /** "OnTheFly", "Uploaded" or "Automatic". */
   const char* GetGradientMagnitudeSourceAsString();
+  /**
+   * The source the last render used, ON_THE_FLY or UPLOADED (AUTOMATIC
+   * resolved; ON_THE_FLY before a render and for TWO_FIELDS).
+   */
+  int GetRenderedGradientMagnitudeSource();
+  ///@{
+  /**
+   * The most bytes AUTOMATIC lets the (value, |grad|) image take (8 a
+   * voxel, on the GPU and once more on the CPU). Initial value 1 GiB.
+   */
+  vtkSetClampMacro(MaximumUploadedGradientMemory, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumUploadedGradientMemory, vtkIdType);
+  ///@}
   /** Computations of the voxel gradient magnitudes (UPLOADED), one per input change. For tests. */
   int GetNumberOfGradientComputations();
   /**
@@ -369,7 +387,8 @@ protected:
   int NumberOfBlockUpdates = 0;
   int NumberOfRenders = 0;
   int NumberOfInputScans = 0;
-  int GradientMagnitudeSource = ON_THE_FLY;
+  int GradientMagnitudeSource = AUTOMATIC;
+  vtkIdType MaximumUploadedGradientMemory = vtkIdType(1) << 30;
 
 private:
   vtkEllipsoidalGaussianVolumeMapper(const vtkEllipsoidalGaussianVolumeMapper&) = delete;

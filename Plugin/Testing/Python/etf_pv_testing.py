@@ -134,9 +134,9 @@ def show_etf_volume(simple, source, view, json_text):
     display.Representation = "Ellipsoidal Gaussian Volume"
     simple.ColorBy(display, ("POINTS", "ImageFile"))
     display.ETFSet = json_text
-    # The representation starts as the mapper does (ADAPTIVE, gradient per sample).
-    if display.IntegrationMode != "Adaptive" or display.GradientMagnitudeSource != "Computed Per Sample":
-        raise AssertionError("representation defaults %s / %s, not the mapper's Adaptive / Computed Per Sample"
+    # The representation starts as the mapper does (ADAPTIVE, AUTOMATIC gradient source).
+    if display.IntegrationMode != "Adaptive" or display.GradientMagnitudeSource != "Automatic":
+        raise AssertionError("representation defaults %s / %s, not the mapper's Adaptive / Automatic"
                              % (display.IntegrationMode, display.GradientMagnitudeSource))
     display.IntegrationMode = "Analytic"
     # The unit distance the filter's suggested opacities are meant for

@@ -206,6 +206,8 @@ int main(int argc, char* argv[])
   mapper->SetTransferFunction(functions);
   mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetSampleDistance(SampleDistance * spacing[0]);
+  // ON_THE_FLY, the reference's default definition (UPLOADED in 3.).
+  mapper->SetGradientMagnitudeSourceToOnTheFly();
   volume->SetMapper(mapper);
   struct Bound
   {

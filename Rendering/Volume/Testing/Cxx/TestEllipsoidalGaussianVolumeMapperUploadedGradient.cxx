@@ -10,6 +10,9 @@
 //   change of the scalars computes and uploads once; switching to
 //   ON_THE_FLY renders the input's own scalars again (the image equals a
 //   fresh ON_THE_FLY mapper's, bit for bit) and releases the image.
+// - AUTOMATIC (the initial value) renders UPLOADED's image while the
+//   (value, |grad|) image fits MaximumUploadedGradientMemory and ON_THE_FLY's
+//   one byte below, bit for bit.
 // - The images: UPLOADED differs from ON_THE_FLY (the feature differs
 //   between voxel centres) and shading still applies (the deferred normal).
 // - Non-finite voxels: a NaN/Inf column through sphere A is transparent,
@@ -149,8 +152,6 @@ void TestCostsAndImages()
   auto image = etf_test::MakeVolume(&etf_test::TwoSpheres);
   Scene scene(image, 0.5);
   scene.AddSphereFunctions();
-  ETF_CHECK(scene.Mapper->GetGradientMagnitudeSource() ==
-    vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY); // the initial value
   scene.Mapper->SetGradientMagnitudeSourceToOnTheFly();
   const std::vector<float> onTheFly = scene.Render();
   ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == 0);
@@ -214,6 +215,54 @@ void TestCostsAndImages()
   std::printf("ON_THE_FLY after UPLOADED vs a fresh mapper: max difference %.2e\n",
     etf_test::MaxDifference(back, freshImage));
   ETF_CHECK(etf_test::MaxDifference(back, freshImage) == 0.0);
+}
+
+// AUTOMATIC, the initial value: UPLOADED while the (value, |grad|) image (8
+// bytes a voxel) fits MaximumUploadedGradientMemory, ON_THE_FLY beyond; each
+// resolution renders exactly what the explicit source renders.
+void TestAutomatic()
+{
+  auto image = etf_test::MakeVolume(&etf_test::TwoSpheres);
+  const vtkIdType voxels = image->GetNumberOfPoints();
+  auto renderWith = [&](int source) {
+    Scene explicitScene(image, 0.5);
+    explicitScene.AddSphereFunctions();
+    explicitScene.Mapper->SetGradientMagnitudeSource(source);
+    return explicitScene.Render();
+  };
+  const std::vector<float> uploaded = renderWith(vtkEllipsoidalGaussianVolumeMapper::UPLOADED);
+  const std::vector<float> onTheFly = renderWith(vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY);
+
+  Scene scene(image, 0.5);
+  scene.AddSphereFunctions();
+  ETF_CHECK(scene.Mapper->GetGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::AUTOMATIC); // the initial value
+  ETF_CHECK(std::strcmp(scene.Mapper->GetGradientMagnitudeSourceAsString(), "Automatic") == 0);
+  ETF_CHECK(scene.Mapper->GetMaximumUploadedGradientMemory() == (vtkIdType(1) << 30));
+  ETF_CHECK(scene.Mapper->GetRenderedGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY); // before a render
+  const std::vector<float> automaticSmall = scene.Render();
+  ETF_CHECK(scene.Mapper->GetRenderedGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::UPLOADED);
+  ETF_CHECK(scene.Mapper->GetUploadedGradientImage() != nullptr);
+  ETF_CHECK(etf_test::MaxDifference(automaticSmall, uploaded) == 0.0);
+
+  // One byte under the image's size: ON_THE_FLY, the image released.
+  scene.Mapper->SetMaximumUploadedGradientMemory(8 * voxels - 1);
+  const std::vector<float> automaticLimited = scene.Render();
+  ETF_CHECK(scene.Mapper->GetRenderedGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY);
+  ETF_CHECK(scene.Mapper->GetUploadedGradientImage() == nullptr);
+  ETF_CHECK(etf_test::MaxDifference(automaticLimited, onTheFly) == 0.0);
+
+  // Exactly the image's size fits.
+  scene.Mapper->SetMaximumUploadedGradientMemory(8 * voxels);
+  const std::vector<float> automaticFits = scene.Render();
+  ETF_CHECK(scene.Mapper->GetRenderedGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::UPLOADED);
+  ETF_CHECK(etf_test::MaxDifference(automaticFits, uploaded) == 0.0);
+  std::printf("AUTOMATIC: UPLOADED up to %lld bytes for %lld voxels, ON_THE_FLY beyond\n",
+    static_cast<long long>(8 * voxels), static_cast<long long>(voxels));
 }
 
 void TestNonFiniteVoxels()
@@ -334,6 +383,7 @@ int main()
 {
   TestVoxelCentres();
   TestCostsAndImages();
+  TestAutomatic();
   TestNonFiniteVoxels();
   TestOutOfMemoryOnce();
   vtkNew<vtkEllipsoidalGaussianVolumeMapper> mapper;
