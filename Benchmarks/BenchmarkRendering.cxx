@@ -554,6 +554,9 @@ void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& 
   std::ofstream& csv, int tableSize = 256)
 {
   bench.Use(d);
+  // ON_THE_FLY: the reference's default gradient definition, also TF_2D's
+  // (each definition against its own reference: GradientSources).
+  bench.Mapper->SetGradientMagnitudeSourceToOnTheFly();
   const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
   const auto references = ErrorReferences(bench, d, errorViews);
   std::printf("\n%s: error vs the reference (%s read-back) and median frame time over %d views "
@@ -591,6 +594,7 @@ void ErrorVersusTime(Bench& bench, const Dataset& d, const std::vector<double>& 
     }
   }
   bench.ShowStock(false);
+  bench.Mapper->SetGradientMagnitudeSourceToAutomatic();
 }
 
 // ADAPTIVE's threshold (whitened segment length from which the closed form is
@@ -600,6 +604,7 @@ void AdaptiveThresholds(Bench& bench, const Dataset& d, const std::vector<double
   const std::vector<double>& thresholds, std::ofstream& csv)
 {
   bench.Use(d);
+  bench.Mapper->SetGradientMagnitudeSourceToOnTheFly(); // the reference's definition
   const int errorViews[2] = { 0, bench.Opt.Views / 2 + 1 };
   const auto references = ErrorReferences(bench, d, errorViews);
   std::printf("\n%s: ADAPTIVE threshold (whitened length) vs error and frame time\n",
@@ -622,6 +627,7 @@ void AdaptiveThresholds(Bench& bench, const Dataset& d, const std::vector<double
     }
   }
   bench.Mapper->SetAdaptiveThreshold(1.0);
+  bench.Mapper->SetGradientMagnitudeSourceToAutomatic();
 }
 
 // The sharp scene: every visible ETF of d replaced by one at the same centre,
@@ -658,7 +664,8 @@ void MedianOrbitTimes(Bench& bench, double& wall, double& cpu);
 
 // Frame time of every mode and TF_2D on one dataset at one image size (the
 // issue's Must-show row: full Engine, 512 x 512, default visible ETFs), at
-// sample distances 0.5 and 1 voxel: three rounds that alternate the methods,
+// sample distances 0.5 and 1 voxel, the mapper's default gradient source
+// (AUTOMATIC): three rounds that alternate the methods,
 // median wall and CPU time per frame over the orbit, the median of the rounds.
 void FrameTimesPerMethod(Bench& bench, const Dataset& d, int imageSize, std::ofstream& csv)
 {
@@ -831,7 +838,7 @@ void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::of
       }
     }
   }
-  bench.Mapper->SetGradientMagnitudeSource(vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY);
+  bench.Mapper->SetGradientMagnitudeSourceToAutomatic(); // the initial value
   bench.ShowStock(false);
   bench.Window->SetSize(bench.Opt.ImageSize, bench.Opt.ImageSize);
   bench.UseFloatFramebuffer(floatReadback);

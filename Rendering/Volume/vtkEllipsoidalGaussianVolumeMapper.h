@@ -264,9 +264,10 @@ public:
    * MaximumUploadedGradientMemory, ON_THE_FLY otherwise (see
    * GetRenderedGradientMagnitudeSource()). Initial value: AUTOMATIC, i.e.
    * UPLOADED up to 1 GiB (134 million voxels, 512^3): on the full Engine at
-   * 512 x 512 ADAPTIVE then takes 0.68-0.87x the CPU time of VTK's TF_2D,
-   * against 0.94-1.28x with ON_THE_FLY (Documentation/renderer.md). Another
-   * value is an error and changes nothing.
+   * 512 x 512 ADAPTIVE then takes 0.86-0.90x the frame time of VTK's TF_2D
+   * at the same sample distance, against 0.94-1.28x (CPU time) with
+   * ON_THE_FLY (Documentation/renderer.md). Another value is an error and
+   * changes nothing.
    */
   virtual void SetGradientMagnitudeSource(int source);
   /** Where the gradient magnitude comes from: ON_THE_FLY or UPLOADED. */
