@@ -12,6 +12,10 @@ set(VTKETF_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 set(VTKETF_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/Testing/Data")
 set(VTKETF_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(VTKETF_TEST_SUPPORT_DIR "${PROJECT_SOURCE_DIR}/Testing/Support")
+# What a Python test finds on sys.path: the build tree's vtketf package, then
+# Testing/Support (etf_test_support.py: check(), exit_code(), data_dir() ...).
+# ":" separates PYTHONPATH entries here (";" separates ENVIRONMENT entries).
+set(VTKETF_TEST_PYTHONPATH "${VTKETF_PYTHONPATH}:${VTKETF_TEST_SUPPORT_DIR}")
 set(VTKETF_TEST_FAIL_REGEX "ERR\\|;WARN\\|;ERROR:;Warning:;Segmentation fault")
 file(MAKE_DIRECTORY "${VTKETF_TEST_OUTPUT_DIR}")
 # VTK modules every C++ test may use (readers, imaging, rendering, testing).
@@ -60,8 +64,8 @@ function (vtketf_add_cxx_tests)
 endfunction ()
 
 # vtketf_add_python_tests([LABELS <labels...>]): every Test*.py of the current
-# folder, run with the interpreter VTK belongs to and the build tree's vtketf
-# package first on PYTHONPATH.
+# folder, run with the interpreter VTK belongs to and VTKETF_TEST_PYTHONPATH
+# (the build tree's vtketf package first, then the shared etf_test_support).
 function (vtketf_add_python_tests)
   if (NOT VTKETF_WRAP_PYTHON)
     return ()
@@ -79,6 +83,6 @@ function (vtketf_add_python_tests)
       LABELS "${module};python;${arg_LABELS}"
       FAIL_REGULAR_EXPRESSION "${VTKETF_TEST_FAIL_REGEX}"
       SKIP_RETURN_CODE 125
-      ENVIRONMENT "PYTHONPATH=${VTKETF_PYTHONPATH};VTKETF_TEST_DATA=${VTKETF_TEST_DATA_DIR};VTKETF_TEST_SUPPORT=${VTKETF_TEST_SUPPORT_DIR}")
+      ENVIRONMENT "PYTHONPATH=${VTKETF_TEST_PYTHONPATH};VTKETF_TEST_DATA=${VTKETF_TEST_DATA_DIR};VTKETF_TEST_SUPPORT=${VTKETF_TEST_SUPPORT_DIR}")
   endforeach ()
 endfunction ()

@@ -38,14 +38,14 @@ if (VTKETF_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestReadmeExample.py")
   set_tests_properties(Testing.Python.TestReadmeExample PROPERTIES LABELS "Testing;python;rendering"
     FAIL_REGULAR_EXPRESSION "${VTKETF_TEST_FAIL_REGEX}"
-    ENVIRONMENT "PYTHONPATH=${VTKETF_PYTHONPATH}")
+    ENVIRONMENT "PYTHONPATH=${VTKETF_TEST_PYTHONPATH}")
   # The explorer example (Examples/Python/explorer.py), run as written, off screen.
   add_test(NAME Testing.Python.TestExplorerExample
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestExplorerExample.py")
   set_tests_properties(Testing.Python.TestExplorerExample PROPERTIES
     LABELS "Testing;python;rendering;explorer"
     FAIL_REGULAR_EXPRESSION "${VTKETF_TEST_FAIL_REGEX}"
-    ENVIRONMENT "PYTHONPATH=${VTKETF_PYTHONPATH}")
+    ENVIRONMENT "PYTHONPATH=${VTKETF_TEST_PYTHONPATH}")
 endif ()
 
 # The README's main job, end to end (renders: needs a display or EGL).
