@@ -14,6 +14,8 @@ import os
 import sys
 import tempfile
 
+from vtkmodules.vtkCommonCore import vtkCommand
+
 # What failed, in order: one entry per failed check.
 FAILURES = []
 
@@ -68,6 +70,17 @@ def undocumented_methods(cls):
         if len(parts) < 2 or not parts[1].strip():
             missing.append(name)
     return missing
+
+
+class ErrorCounter:
+    """Counts the ErrorEvents obj invokes (vtkErrorMacro), from construction on."""
+
+    def __init__(self, obj):
+        self.count = 0
+        obj.AddObserver(vtkCommand.ErrorEvent, self)
+
+    def __call__(self, caller, event):
+        self.count += 1
 
 
 def argument(flag, fallback):

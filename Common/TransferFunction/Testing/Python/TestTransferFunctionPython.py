@@ -9,17 +9,8 @@ Exits non-zero on any failure.
 import math
 import sys
 
-from vtkmodules.vtkCommonCore import vtkCommand
-
+from etf_test_support import ErrorCounter, check, exit_code
 from vtketf import vtkEllipsoidalGaussianTransferFunction
-
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        print("FAILED: " + what)
 
 
 def state(tf):
@@ -33,15 +24,6 @@ def state(tf):
         values.append((tuple(c), tuple(s), tf.GetPeakOpacity(j), tuple(rgb),
                        tf.GetVisibility(j), tf.GetLocked(j), tf.GetWeight(j)))
     return values
-
-
-class ErrorCounter:
-    def __init__(self, obj):
-        self.count = 0
-        obj.AddObserver(vtkCommand.ErrorEvent, self)
-
-    def __call__(self, caller, event):
-        self.count += 1
 
 
 def test_edits_and_undo():
@@ -210,11 +192,7 @@ def main():
     test_tuples_and_index_checks()
     test_docstrings()
     test_numpy_arrays_and_drag()
-    if FAILURES:
-        print("%d check(s) failed" % len(FAILURES))
-        return 1
-    print("all checks passed")
-    return 0
+    return exit_code()
 
 
 if __name__ == "__main__":

@@ -9,27 +9,9 @@ Exits non-zero on any failure.
 import json
 import os
 import sys
-import tempfile
 
-from vtkmodules.vtkCommonCore import vtkCommand
-
+from etf_test_support import ErrorCounter, check, exit_code, temp_dir
 from vtketf import vtkEllipsoidalGaussianTransferFunction, vtkETFJSONReader, vtkETFJSONWriter
-
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        print("FAILED: " + what)
-
-
-def temp_dir():
-    args = sys.argv[1:]
-    for i, arg in enumerate(args[:-1]):
-        if arg == "-T":
-            return args[i + 1]
-    return tempfile.gettempdir()
 
 
 def state(tf):
@@ -37,15 +19,6 @@ def state(tf):
     return [(tf.GetCenter(j), tf.GetCovariance(j), tf.GetPeakOpacity(j), tf.GetColor(j),
              tf.GetVisibility(j), tf.GetLocked(j), tf.GetWeight(j))
             for j in range(tf.GetNumberOfFunctions())]
-
-
-class ErrorCounter:
-    def __init__(self, obj):
-        self.count = 0
-        obj.AddObserver(vtkCommand.ErrorEvent, self)
-
-    def __call__(self, caller, event):
-        self.count += 1
 
 
 def to_string(tf):
@@ -135,11 +108,7 @@ def test_deep_nesting():
 def main():
     test_json_round_trip()
     test_deep_nesting()
-    if FAILURES:
-        print("%d check(s) failed" % len(FAILURES))
-        return 1
-    print("all checks passed")
-    return 0
+    return exit_code()
 
 
 if __name__ == "__main__":

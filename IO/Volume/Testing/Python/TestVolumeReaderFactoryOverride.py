@@ -12,29 +12,13 @@ Exits non-zero on any failure.
 """
 import os
 import sys
-import tempfile
 
 import vtkmodules.all  # noqa: F401  (the point of the test: every module, factories included)
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkIOImage import vtkNrrdReader
 
+from etf_test_support import check, exit_code, temp_dir
 from vtketf import vtkETFVolumeReader
-
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        print("FAILED: " + what)
-
-
-def temp_dir():
-    args = sys.argv[1:]
-    for i, arg in enumerate(args[:-1]):
-        if arg == "-T":
-            return args[i + 1]
-    return tempfile.gettempdir()
 
 
 def write_nrrd(folder):
@@ -74,11 +58,7 @@ def main():
     if scalars is not None and scalars.GetNumberOfTuples() == 80:
         values = [scalars.GetTuple1(i) for i in range(80)]
         check(values == [float(i) for i in range(80)], "values are the file's")
-    if FAILURES:
-        print("%d failure(s)" % len(FAILURES))
-        return 1
-    print("ok")
-    return 0
+    return exit_code()
 
 
 if __name__ == "__main__":
