@@ -8,17 +8,13 @@ import os
 import runpy
 import sys
 
+from etf_test_support import check, exit_code
+
 top = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 os.chdir(top)
 sys.argv = ["explorer.py", "Data/engine_ct.nhdr", "--offscreen"]
 example = runpy.run_path(os.path.join(top, "Examples", "Python", "explorer.py"))
 explorer, etfs, window = example["explorer"], example["etfs"], example["window"]
-
-failures = []
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 n = etfs.GetNumberOfFunctions()
 renders = explorer.GetPreviewStrip().GetPreviews().GetNumberOfPreviewRenders()
@@ -39,4 +35,4 @@ window.GetPixelData(vx0, h - 20, vx0 + 19, h - 1, 0, corner, 0)
 check(max(corner.GetValue(i) for i in range(corner.GetNumberOfValues())) < 8,
       "no fog over the air in the view's corner")
 check(explorer.GetEditorRenderer().GetViewport()[0] == 0.5, "the editor on the right half")
-sys.exit(1 if failures else 0)
+sys.exit(exit_code())

@@ -16,6 +16,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
+from etf_test_support import check, exit_code
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BASELINE = os.path.join(ROOT, "Testing", "Data", "Baseline", "ReadmeFirstPicture.png")
 MARKER = "# README example: first picture"
@@ -43,13 +45,6 @@ def grab(window):
 
 
 def main():
-    failures = []
-
-    def check(ok, what):
-        if not ok:
-            failures.append(what)
-            print("FAILED: " + what)
-
     os.chdir(ROOT)
     namespace = {"__name__": "readme_example"}
     exec(compile(example_code(), "README.md", "exec"), namespace)
@@ -79,8 +74,7 @@ def main():
         print("RMSE against the baseline %.3f levels (flipped baseline: %.1f)" % (rmse, flipped))
         check(rmse <= 2.0, "RMSE %.3f <= 2 grey levels" % rmse)
         check(flipped > 2.0, "a flipped baseline fails (%.1f)" % flipped)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+    return exit_code()
 
 
 if __name__ == "__main__":

@@ -3,36 +3,23 @@ mixture table has one row per ETF with the documented columns, the weights sum
 to 1, the histogram counts add up to the voxel count, and an edited copy of the
 fit goes back in as the input model (InsertComponents, then RemoveFunction on
 the model and Update refits)."""
-import argparse
 import os
 import sys
 
 from vtkmodules.vtkIOImage import vtkNrrdReader
 
+from etf_test_support import check, data_dir, exit_code
 from vtketf import vtkEllipsoidalGaussianTransferFunction, vtkGMMHistogramFilter
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("-D", dest="data", default=".")
-    parser.add_argument("-V", dest="baseline", default=None)
-    parser.add_argument("-T", dest="temp", default=None)
-    args, _ = parser.parse_known_args()
-
     reader = vtkNrrdReader()
-    reader.SetFileName(os.path.join(args.data, "engine_ct.nhdr"))
+    reader.SetFileName(os.path.join(data_dir(), "engine_ct.nhdr"))
     gmm = vtkGMMHistogramFilter()
     gmm.SetInputConnection(reader.GetOutputPort())
     gmm.SetMaximumNumberOfComponents(4)
     gmm.SetComponentCountCriterionToFixed()
     gmm.Update()
-
-    failures = []
-
-    def check(ok, what):
-        if not ok:
-            failures.append(what)
-            print("FAILED:", what)
 
     tf = gmm.GetTransferFunction()
     check(isinstance(tf, vtkEllipsoidalGaussianTransferFunction), "GetTransferFunction type")
@@ -72,7 +59,7 @@ def main():
     gmm.Update()
     check(tf.GetNumberOfFunctions() == 3, "Update() after RemoveFunction twice on the model refits (2 + 1 inserted)")
     print("components:", tf.GetNumberOfFunctions(), "skipped voxels:", gmm.GetNumberOfSkippedVoxels())
-    return 1 if failures else 0
+    return exit_code()
 
 
 if __name__ == "__main__":

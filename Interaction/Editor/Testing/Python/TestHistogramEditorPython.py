@@ -18,24 +18,12 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkIOImage import vtkNrrdReader
 from vtkmodules.vtkViewsContext2D import vtkContextView
 
+from etf_test_support import check, data_dir, exit_code, temp_dir
 from vtketf import (vtkEllipsoidalGaussianTransferFunction, vtkETFHistogramEditorItem,
                     vtkGMMHistogramFilter)
 
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        print("FAILED: " + what)
-
-
-def argument(flag, fallback):
-    return sys.argv[sys.argv.index(flag) + 1] if flag in sys.argv else fallback
-
-
-data = argument("-D", "Data")
-temporary = argument("-T", ".")
+data = data_dir()
+temporary = temp_dir()
 
 reader = vtkNrrdReader()
 reader.SetFileName(os.path.join(data, "engine_ct.nhdr"))
@@ -172,5 +160,4 @@ editor.ResetView()
 check(editor.GetViewRange() == (x0, x1, y0, y1), "ResetView")
 view.Render()
 
-print("%d failures" % len(FAILURES))
-sys.exit(1 if FAILURES else 0)
+sys.exit(exit_code())
