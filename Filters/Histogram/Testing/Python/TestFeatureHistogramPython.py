@@ -3,53 +3,20 @@ return tuples (GetUsedRange(0) raised TypeError before, with only the
 two-argument form), an axis out of range raises ValueError (VTK_EXPECTS)
 instead of logging and returning the other axis, every public method has its
 own docstring, and the histogram of the Engine adds up."""
-import argparse
 import os
 import sys
 
 from vtkmodules.vtkIOImage import vtkNrrdReader
 
+from etf_test_support import check, data_dir, echo_passing_checks, exit_code, raises, undocumented_methods
 from vtketf import vtkETFFeatureHistogram
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def raises(error, call):
-    try:
-        call()
-    except error:
-        return True
-    return False
-
-
-def undocumented(cls):
-    """Public methods of cls itself whose docstring is only the signature.
-    NewInstance and SafeDownCast come from vtkTypeMacro, as in every VTK class."""
-    missing = []
-    for name, member in sorted(vars(cls).items()):
-        if name.startswith("_") or not callable(member) or isinstance(member, type):
-            continue
-        if name in ("NewInstance", "SafeDownCast"):
-            continue
-        parts = (member.__doc__ or "").split("\n\n", 1)
-        if len(parts) < 2 or not parts[1].strip():
-            missing.append(name)
-    return missing
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("-D", dest="data", default="Data")
-    args, _ = parser.parse_known_args()
+    echo_passing_checks()
 
     reader = vtkNrrdReader()
-    reader.SetFileName(os.path.join(args.data, "engine_ct.nhdr"))
+    reader.SetFileName(os.path.join(data_dir(), "engine_ct.nhdr"))
     histogram = vtkETFFeatureHistogram()
     histogram.SetInputConnection(reader.GetOutputPort())
     histogram.SetNumberOfBins(128, 64)
@@ -85,11 +52,10 @@ def main():
     check(space.GetAxisLabel(0) == "value (%s)" % reader.GetOutput().GetPointData().GetScalars().GetName(),
           "used feature space names the array: %r" % space.GetAxisLabel(0))
 
-    missing = undocumented(vtkETFFeatureHistogram)
+    missing = undocumented_methods(vtkETFFeatureHistogram)
     check(not missing, "every public method has its own docstring (missing: %s)" % missing)
 
-    print("%d check(s) failed" % len(failures))
-    return 1 if failures else 0
+    return exit_code()
 
 
 if __name__ == "__main__":

@@ -10,41 +10,13 @@ import sys
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkCommonCore import vtkFloatArray
 
+from etf_test_support import check, echo_passing_checks, exit_code, raises, undocumented_methods
 from vtketf import vtkETFFeatureSpace, vtkGMMHistogramFilter
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def raises(error, call):
-    try:
-        call()
-    except error:
-        return True
-    return False
-
-
-def undocumented(cls):
-    """Public methods of cls itself whose docstring is only the signature.
-    NewInstance and SafeDownCast come from vtkTypeMacro, as in every VTK class."""
-    missing = []
-    for name, member in sorted(vars(cls).items()):
-        if name.startswith("_") or not callable(member) or isinstance(member, type):
-            continue
-        if name in ("NewInstance", "SafeDownCast"):
-            continue
-        parts = (member.__doc__ or "").split("\n\n", 1)
-        if len(parts) < 2 or not parts[1].strip():
-            missing.append(name)
-    return missing
 
 
 def main():
+    echo_passing_checks()
+
     image = vtkImageData()
     image.SetDimensions(12, 10, 8)
     values = vtkFloatArray()
@@ -93,11 +65,10 @@ def main():
     space = gmm.GetTransferFunction().GetFeatureSpace()
     check(space.GetAxisLabel(0) == "value (density)", "the output set's axis label names the array")
 
-    missing = undocumented(vtkGMMHistogramFilter)
+    missing = undocumented_methods(vtkGMMHistogramFilter)
     check(not missing, "every public method has its own docstring (missing: %s)" % missing)
 
-    print("%d check(s) failed" % len(failures))
-    return 1 if failures else 0
+    return exit_code()
 
 
 if __name__ == "__main__":

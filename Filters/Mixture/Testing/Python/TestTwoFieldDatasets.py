@@ -4,22 +4,14 @@ against the blood-flow speed, the magnitude of a second array). Checks the
 histogram against the arrays themselves (ranges, voxel counts), the mixture
 (weights, means inside the data), and, for the carotid, that the component
 of the brightest vessel voxels carries faster flow than the volume on average."""
-import argparse
 import os
 import sys
 
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkNrrdReader
 
+from etf_test_support import check, data_dir, echo_passing_checks, exit_code
 from vtketf import vtkGMMHistogramFilter
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def read(data, name):
@@ -68,19 +60,18 @@ def check_fit(label, gmm, image, ranges, k):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("-D", dest="data", default="Data")
-    args, _ = parser.parse_known_args()
+    echo_passing_checks()
+    data = data_dir()
 
     # Bi2O3: components 0 and 1 of one two-component array.
-    bi2o3 = read(args.data, "bi2o3_vec2")
+    bi2o3 = read(data, "bi2o3_vec2")
     scalars = bi2o3.GetPointData().GetScalars()
     gmm = fit_two_fields(bi2o3, [(scalars.GetName(), 0), (scalars.GetName(), 1)], 4)
     check_fit("bi2o3", gmm, bi2o3, [scalars.GetRange(0), scalars.GetRange(1)], 4)
 
     # Carotid: MRA value against flow speed (the velocity array's magnitude).
-    mra = read(args.data, "carotid_mra")
-    velocity = read(args.data, "carotid_velocity").GetPointData().GetScalars()
+    mra = read(data, "carotid_mra")
+    velocity = read(data, "carotid_velocity").GetPointData().GetScalars()
     carotid = vtkImageData()
     carotid.ShallowCopy(mra)
     carotid.GetPointData().GetScalars().SetName("mra")
@@ -100,8 +91,7 @@ def main():
           "carotid: the brightest component (the vessel) flows faster (%.3g) than the volume on average (%.3g)"
           % (vessel_speed, mean_speed))
 
-    print("%d check(s) failed" % len(failures))
-    return 1 if failures else 0
+    return exit_code()
 
 
 if __name__ == "__main__":
