@@ -198,6 +198,22 @@ const char* vtkEllipsoidalGaussianVolumeMapper::GetGradientMagnitudeSourceAsStri
   }
 }
 
+void vtkEllipsoidalGaussianVolumeMapper::SetMaximumUploadedGradientMemory(vtkIdType bytes)
+{
+  if (bytes < 0)
+  {
+    vtkErrorMacro(<< "SetMaximumUploadedGradientMemory(" << bytes
+                  << "): a negative number of bytes; it stays "
+                  << this->MaximumUploadedGradientMemory);
+    return;
+  }
+  if (this->MaximumUploadedGradientMemory != bytes)
+  {
+    this->MaximumUploadedGradientMemory = bytes;
+    this->Modified(); // AUTOMATIC may resolve differently: the next render decides
+  }
+}
+
 int vtkEllipsoidalGaussianVolumeMapper::GetRenderedGradientMagnitudeSource()
 {
   return this->Impl->Uploaded ? UPLOADED : ON_THE_FLY;

@@ -285,14 +285,14 @@ public:
    * resolved; ON_THE_FLY before a render and for TWO_FIELDS).
    */
   int GetRenderedGradientMagnitudeSource();
-  ///@{
   /**
    * The most bytes AUTOMATIC lets the (value, |grad|) image take (8 a
-   * voxel, on the GPU and once more on the CPU). Initial value 1 GiB.
+   * voxel, on the GPU and once more on the CPU). Initial value 1 GiB; a
+   * negative value is an error and changes nothing.
    */
-  vtkSetClampMacro(MaximumUploadedGradientMemory, vtkIdType, 0, VTK_ID_MAX);
+  virtual void SetMaximumUploadedGradientMemory(vtkIdType bytes);
+  /** The most bytes AUTOMATIC lets the (value, |grad|) image take. */
   vtkGetMacro(MaximumUploadedGradientMemory, vtkIdType);
-  ///@}
   /** Computations of the voxel gradient magnitudes (UPLOADED), one per input change. For tests. */
   int GetNumberOfGradientComputations();
   /**

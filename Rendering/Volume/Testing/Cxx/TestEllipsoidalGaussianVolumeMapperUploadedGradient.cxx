@@ -392,5 +392,8 @@ int main()
   const int source = mapper->GetGradientMagnitudeSource();
   mapper->SetGradientMagnitudeSource(7);
   ETF_CHECK(messages->GetErrors() == 1 && mapper->GetGradientMagnitudeSource() == source);
+  mapper->SetMaximumUploadedGradientMemory(-1);
+  ETF_CHECK(messages->GetErrors() == 2 &&
+    mapper->GetMaximumUploadedGradientMemory() == (vtkIdType(1) << 30));
   return ETF_TEST_RESULT();
 }
