@@ -215,7 +215,9 @@ public:
    * collective calls of an execution that fails for want of an input, so
    * that in a distributed subclass every other piece fails with this one
    * instead of waiting in a reduction. The caller reports the missing input.
-   * Serial: does nothing.
+   * Serial: does nothing. Only for use inside an execution that every
+   * piece runs: called alone on one rank of a distributed run it waits in a
+   * collective call that no other rank makes.
    */
   void TakePartWithoutInput();
 

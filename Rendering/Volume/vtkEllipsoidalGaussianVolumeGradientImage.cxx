@@ -41,11 +41,10 @@ vtkIdType ComputeFeatures(const T* data, int numberOfComponents, int component,
     etf::MakeSlabPartition(dims[2], static_cast<std::int64_t>(dims[0]) * dims[1]);
   etf::GradientMagnitudeField field;
   etf::ComputeGradientMagnitudes(source, slabs, field, SMPFor());
-  if (!array->SetNumberOfValues(2 * n))
-  {
-    throw std::bad_alloc();
-  }
-  float* out = array->GetPointer(0);
+  // Our own allocation: a failure throws bad_alloc (reported once by the
+  // caller), where vtkFloatArray's would print its own error as well.
+  float* out = new float[2 * n];
+  array->SetArray(out, 2 * n, 0, vtkAbstractArray::VTK_DATA_ARRAY_DELETE);
   const double* magnitudes = field.Magnitudes.get();
   const T* values = data + component;
   std::atomic<vtkIdType> nonFinite(0);

@@ -367,16 +367,31 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
   {
     std::string gradientError;
     impl.Gradient.Update(input, scalars, components[0], gradientError);
-    if (!impl.Gradient.GetArray())
+    if (!impl.Gradient.GetArray() && this->GradientMagnitudeSource == AUTOMATIC)
+    {
+      // AUTOMATIC renders what ON_THE_FLY renders instead of nothing. The
+      // failure stays latched (no Release()): no retry until the input changes.
+      if (!gradientError.empty()) // once per failure, not once per frame
+      {
+        vtkWarningMacro(<< "AUTOMATIC gradient magnitude: " << gradientError
+                        << "; computing it per sample (ON_THE_FLY) instead.");
+      }
+      impl.Uploaded = false;
+    }
+    else if (!impl.Gradient.GetArray())
     {
       if (!gradientError.empty()) // once per failure, not once per frame
       {
         vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
       }
+      impl.Uploaded = false;
       return false;
     }
-    boxInput = impl.Gradient.GetImage();
-    boxScalars = impl.Gradient.GetArray();
+    else
+    {
+      boxInput = impl.Gradient.GetImage();
+      boxScalars = impl.Gradient.GetArray();
+    }
   }
   else
   {

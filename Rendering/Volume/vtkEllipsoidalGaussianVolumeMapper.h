@@ -225,8 +225,9 @@ public:
    * Entries in all blocks' lists at the last block update (ETF evaluations
    * per sample summed over the blocks; the blocks with a non-empty list
    * times the drawn ETFs without lists). Lists are built only while they
-   * are used (BlockFunctionLists and EmptySpaceSkipping on): 0 otherwise,
-   * and turning them on builds them at the next render (a block update).
+   * are used (BlockFunctionLists and EmptySpaceSkipping on): 0 until they
+   * are first built (lists turned off keep the last ones until the next
+   * block update), and turning them on builds them at the next render.
    */
   vtkIdType GetNumberOfBlockListEntries();
   /** Word w (0 or 1) of the ETF mask of a block at the last block update (bit j: rendered ETF 32 w + j). */
@@ -264,13 +265,16 @@ public:
    * MaximumUploadedGradientMemory, ON_THE_FLY otherwise (see
    * GetRenderedGradientMagnitudeSource()). Initial value: AUTOMATIC, i.e.
    * UPLOADED up to 1 GiB (134 million voxels, 512^3): on the full Engine at
-   * 512 x 512 ADAPTIVE then takes 0.86-0.90x the frame time of VTK's TF_2D
-   * at the same sample distance, against 0.94-1.28x (CPU time) with
-   * ON_THE_FLY (Documentation/renderer.md). Another value is an error and
+   * 512 x 512 ADAPTIVE then takes 0.68-0.87x the CPU time of VTK's TF_2D at
+   * the same sample distance, against 0.94-1.28x with ON_THE_FLY (one run,
+   * per process; Documentation/renderer.md). Another value is an error and
    * changes nothing.
    */
   virtual void SetGradientMagnitudeSource(int source);
-  /** Where the gradient magnitude comes from: ON_THE_FLY or UPLOADED. */
+  /**
+   * Where the gradient magnitude comes from: ON_THE_FLY, UPLOADED or
+   * AUTOMATIC (which one AUTOMATIC used: GetRenderedGradientMagnitudeSource()).
+   */
   vtkGetMacro(GradientMagnitudeSource, int);
   /** Compute |grad| per sample from six more fetches. */
   void SetGradientMagnitudeSourceToOnTheFly() { this->SetGradientMagnitudeSource(ON_THE_FLY); }
@@ -287,8 +291,10 @@ public:
   int GetRenderedGradientMagnitudeSource();
   /**
    * The most bytes AUTOMATIC lets the (value, |grad|) image take (8 a
-   * voxel, on the GPU and once more on the CPU). Initial value 1 GiB; a
-   * negative value is an error and changes nothing.
+   * voxel, on the GPU and once more on the CPU; 16 a voxel more on the CPU
+   * while it is computed). Initial value 1 GiB; a negative value is an error
+   * and changes nothing. Where the image cannot be built (out of memory),
+   * AUTOMATIC warns once and renders ON_THE_FLY; UPLOADED is an error.
    */
   virtual void SetMaximumUploadedGradientMemory(vtkIdType bytes);
   /** The most bytes AUTOMATIC lets the (value, |grad|) image take. */

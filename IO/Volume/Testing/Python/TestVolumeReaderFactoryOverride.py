@@ -39,6 +39,9 @@ def write_nrrd(folder):
 def main():
     override = vtkNrrdReader().GetClassName()
     print("vtkNrrdReader() is a %s after import vtkmodules.all" % override)
+    if override == "vtkNrrdReader":
+        print("this VTK's factory replaces nothing (no IOMPIImage): skipped")
+        return 125
 
     errors = []
 

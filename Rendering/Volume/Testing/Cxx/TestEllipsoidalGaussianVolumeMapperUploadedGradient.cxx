@@ -21,7 +21,8 @@
 // - Out of memory (the address space limited to 256 MB above what the test
 //   holds, a 384^3 input whose magnitudes need 900 MB): one error for two
 //   frames, no computation retried until the scalars are Modified() (then
-//   one more error); a fitting input renders again.
+//   one more error); a fitting input renders again; AUTOMATIC falls back to
+//   ON_THE_FLY with one warning and draws.
 // Accuracy against the CPU reference per definition:
 // Rendering/Reference/Testing/Cxx/TestGPUAgainstReference.cxx.
 #include "etfMapperTestScene.h"
@@ -375,6 +376,27 @@ void TestOutOfMemoryOnce()
   ETF_CHECK(messages->GetErrors() == 2);
   ETF_CHECK(scene.Mapper->GetNumberOfGradientComputations() == computations + 1);
   ETF_CHECK(etf_test::MaxAlpha(again) > 0.5);
+
+  // AUTOMATIC (the initial value) falls back to ON_THE_FLY: one warning for
+  // two frames, no error, and the frames are drawn. 640 MB of headroom: too
+  // little for the magnitudes (900 MB), enough for an ON_THE_FLY render.
+  scene.Mapper->SetGradientMagnitudeSourceToAutomatic();
+  scene.Mapper->SetInputData(big);
+  const int rendersBefore = scene.Mapper->GetNumberOfRenders();
+  limited.rlim_cur = static_cast<rlim_t>(AddressSpaceBytes() + (640LL << 20));
+  ETF_CHECK(setrlimit(RLIMIT_AS, &limited) == 0);
+  scene.Render();
+  scene.Render();
+  setrlimit(RLIMIT_AS, &saved);
+  std::printf("AUTOMATIC out of memory: %d warning(s), %d error(s), %d render(s): %s",
+    messages->GetWarnings(), messages->GetErrors(),
+    scene.Mapper->GetNumberOfRenders() - rendersBefore,
+    etf_test::MessageText(messages->GetLast()).c_str());
+  ETF_CHECK(messages->GetWarnings() == 1 && messages->LastContains("ON_THE_FLY"));
+  ETF_CHECK(messages->GetErrors() == 2);
+  ETF_CHECK(scene.Mapper->GetRenderedGradientMagnitudeSource() ==
+    vtkEllipsoidalGaussianVolumeMapper::ON_THE_FLY);
+  ETF_CHECK(scene.Mapper->GetNumberOfRenders() == rendersBefore + 2);
 #endif
 }
 } // namespace
