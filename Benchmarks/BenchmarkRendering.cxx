@@ -66,6 +66,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -726,6 +727,23 @@ void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::of
     vtkEllipsoidalGaussianVolumeMapper::UPLOADED };
   const char* sourceNames[] = { "OnTheFly", "Uploaded" };
   const std::vector<double> distances = { 0.5, 1.0 };
+  // Every mode with each source, then TF_2D once: on screen, then body(method, source).
+  auto useEachMethodAndSource = [&](const Dataset& d, double distance,
+                                  const std::function<void(int, int)>& body) {
+    for (int method = 0; method <= TF2DMethod; ++method)
+    {
+      for (int source : sources)
+      {
+        if (method == TF2DMethod && source != sources[0])
+        {
+          continue;
+        }
+        bench.Mapper->SetGradientMagnitudeSource(source);
+        UseMethod(bench, d, method, distance, 256);
+        body(method, source);
+      }
+    }
+  };
   for (const Dataset& d : datasets)
   {
     bench.Use(d);
@@ -752,16 +770,7 @@ void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::of
       "RMSE(other)");
     for (double distance : distances)
     {
-      for (int method = 0; method <= TF2DMethod; ++method)
-      {
-        for (int source : sources)
-        {
-          if (method == TF2DMethod && source != sources[0])
-          {
-            continue;
-          }
-          bench.Mapper->SetGradientMagnitudeSource(source);
-          UseMethod(bench, d, method, distance, 256);
+      useEachMethodAndSource(d, distance, [&](int method, int source) {
           bench.View(0);
           bench.Window->Render();
           vtkSmartPointer<vtkFloatArray> pixels = bench.Pixels();
@@ -774,8 +783,7 @@ void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::of
                    << "," << own.Rmse << "," << own.Maximum << "," << other.Rmse << ","
                    << other.Maximum << "\n";
           errorCsv.flush();
-        }
-      }
+      });
     }
     bench.ShowStock(false);
   }
@@ -798,22 +806,12 @@ void GradientSources(Bench& bench, const std::vector<Dataset>& datasets, std::of
       std::vector<std::vector<double>> walls(2 * TF2DMethod + 1), cpus(2 * TF2DMethod + 1);
       for (int r = 0; r < rounds; ++r)
       {
-        for (int method = 0; method <= TF2DMethod; ++method)
-        {
-          for (int source : sources)
-          {
-            if (method == TF2DMethod && source != sources[0])
-            {
-              continue;
-            }
-            bench.Mapper->SetGradientMagnitudeSource(source);
-            UseMethod(bench, d, method, distance, 256);
+        useEachMethodAndSource(d, distance, [&](int method, int source) {
             double wall = 0.0, cpu = 0.0;
             MedianOrbitTimes(bench, wall, cpu);
             walls[2 * method + source].push_back(wall);
             cpus[2 * method + source].push_back(cpu);
-          }
-        }
+          });
       }
       const double tf2d = Median(walls[2 * TF2DMethod]);
       for (int method = 0; method <= TF2DMethod; ++method)

@@ -30,24 +30,37 @@ vtkTextureObject* PrepareTexture(
   return texture;
 }
 
-// vtkTextureObject::Create3DFromRaw reports a failed glTexImage3D (e.g.
-// GL_INVALID_VALUE for a texture over GL_MAX_3D_TEXTURE_SIZE, or
-// GL_OUT_OF_MEMORY) only in a debug build of VTK: check the GL errors here.
-void ClearGLErrors()
+// Uploads width x height x depth texels of data into texture, an empty 3D
+// texture object of the renderer's window. vtkTextureObject::Create3DFromRaw
+// reports a failed glTexImage3D (e.g. GL_INVALID_VALUE for a texture over
+// GL_MAX_3D_TEXTURE_SIZE, or GL_OUT_OF_MEMORY) only in a debug build of VTK:
+// the GL errors are checked here (those pending before are dropped first).
+bool Upload3D(vtkSmartPointer<vtkTextureObject>& texture, vtkRenderer* ren, int width,
+  int height, int depth, int components, int type, void* data, const char* what,
+  std::string& error)
 {
+  error.clear();
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return false;
+  }
+  PrepareTexture(texture, window);
   for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
   {
   }
-}
-
-bool NoGLError()
-{
-  bool none = true;
+  bool uploaded = texture->Create3DFromRaw(width, height, depth, components, type, data);
   for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
   {
-    none = false;
+    uploaded = false;
   }
-  return none;
+  if (!uploaded)
+  {
+    error = std::string(what) + " (" + std::to_string(width) + " x " + std::to_string(height) +
+      " x " + std::to_string(depth) +
+      " texels) did not upload (over GL_MAX_3D_TEXTURE_SIZE, or out of GPU memory).";
+  }
+  return uploaded;
 }
 } // namespace
 
@@ -136,13 +149,6 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Uploaded(bool skipping, bool lists) c
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeSkipping::UploadLists(vtkRenderer* ren, std::string& error)
 {
-  error.clear();
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
-  {
-    return false;
-  }
-  vtkTextureObject* texture = PrepareTexture(this->ListTexture, window);
   const int* counts = this->Blocks.GetBlockCounts();
   // Word w of block (i, j, k) is texel (2 i + w, j, k): the words in their
   // order are the texels, and on a little-endian host each word's bytes are
@@ -157,44 +163,21 @@ bool vtkEllipsoidalGaussianVolumeSkipping::UploadLists(vtkRenderer* ren, std::st
 #else
   const std::vector<unsigned int>& words = this->Blocks.GetLists();
 #endif
-  ClearGLErrors();
-  if (!texture->Create3DFromRaw(2 * counts[0], counts[1], counts[2], 4, VTK_UNSIGNED_CHAR,
-        const_cast<unsigned int*>(words.data())) ||
-    !NoGLError())
-  {
-    error = "the block ETF lists (" + std::to_string(2 * counts[0]) + " x " +
-      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) +
-      " RGBA8 texels) did not upload (over GL_MAX_3D_TEXTURE_SIZE, or out of GPU memory).";
-    return false;
-  }
-  this->ListsUploaded = true;
-  return true;
+  this->ListsUploaded = Upload3D(this->ListTexture, ren, 2 * counts[0], counts[1], counts[2], 4,
+    VTK_UNSIGNED_CHAR, const_cast<unsigned int*>(words.data()), "the block ETF lists (RGBA8)",
+    error);
+  return this->ListsUploaded;
 }
 
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeSkipping::UploadExtinction(vtkRenderer* ren, std::string& error)
 {
-  error.clear();
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
-  {
-    return false;
-  }
-  vtkTextureObject* texture = PrepareTexture(this->ExtinctionTexture, window);
   const int* counts = this->Blocks.GetBlockCounts();
   const std::vector<float>& texels = this->Blocks.GetExtinctionTexels();
-  ClearGLErrors();
-  if (!texture->Create3DFromRaw(
-        counts[0], counts[1], counts[2], 2, VTK_FLOAT, const_cast<float*>(texels.data())) ||
-    !NoGLError())
-  {
-    error = "the block extinction bounds (" + std::to_string(counts[0]) + " x " +
-      std::to_string(counts[1]) + " x " + std::to_string(counts[2]) +
-      " RG32F texels) did not upload (over GL_MAX_3D_TEXTURE_SIZE, or out of GPU memory).";
-    return false;
-  }
-  this->ExtinctionUploaded = true;
-  return true;
+  this->ExtinctionUploaded = Upload3D(this->ExtinctionTexture, ren, counts[0], counts[1],
+    counts[2], 2, VTK_FLOAT, const_cast<float*>(texels.data()),
+    "the block extinction bounds (RG32F)", error);
+  return this->ExtinctionUploaded;
 }
 
 //------------------------------------------------------------------------------

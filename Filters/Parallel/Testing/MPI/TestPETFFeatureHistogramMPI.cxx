@@ -250,6 +250,18 @@ vtkSmartPointer<vtkImageData> HandPiece()
   return Volume(ghosted, piece, true);
 }
 
+// fit reads piece through producer, which tells the whole extent (with
+// SetInputData the filter would take the piece's own extent for the
+// volume's), array "density", the fit settings of ConfigureFit.
+void FitHandPiece(vtkTrivialProducer* producer, vtkImageData* piece, vtkGMMHistogramFilter* fit)
+{
+  producer->SetOutput(piece);
+  producer->SetWholeExtent(const_cast<int*>(Whole));
+  fit->SetFeatureArray(0, "density", 0);
+  fit->SetInputConnection(producer->GetOutputPort());
+  ConfigureFit(fit);
+}
+
 std::vector<double> SerialCounts(bool fixedRange)
 {
   vtkNew<vtkETFFeatureHistogram> serial;
@@ -337,11 +349,8 @@ void TestHandPiecesFit()
   ConfigureFit(serial);
   serial->Update();
   vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(HandPiece());
-  producer->SetWholeExtent(const_cast<int*>(Whole));
   vtkNew<vtkPGMMHistogramFilter> parallel;
-  parallel->SetInputConnection(producer->GetOutputPort());
-  ConfigureFit(parallel);
+  FitHandPiece(producer, HandPiece(), parallel);
   parallel->Update();
   const std::vector<double> counts = Counts(vtkImageData::SafeDownCast(parallel->GetOutputDataObject(0)));
   etf_test::Check(OnEveryRank(!counts.empty() && counts == Counts(vtkImageData::SafeDownCast(serial->GetOutputDataObject(0))) &&
@@ -408,12 +417,8 @@ void TestErrorOnOneRank()
     piece->GetPointData()->GetScalars()->SetName("other");
   }
   vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(piece);
-  producer->SetWholeExtent(const_cast<int*>(Whole));
   vtkNew<vtkPGMMHistogramFilter> fit;
-  fit->SetFeatureArray(0, "density", 0);
-  fit->SetInputConnection(producer->GetOutputPort());
-  ConfigureFit(fit);
+  FitHandPiece(producer, piece, fit);
   vtkNew<etf_test::MessageObserver> messages, executive;
   messages->Observe(fit);
   executive->Observe(fit->GetExecutive());
@@ -464,12 +469,8 @@ void TestNoInputOnOneRank()
 {
   const int missing = Ranks > 2 ? 1 : 0;
   vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(HandPiece());
-  producer->SetWholeExtent(const_cast<int*>(Whole));
   vtkNew<NoInputFit> fit;
-  fit->SetFeatureArray(0, "density", 0);
-  fit->SetInputConnection(producer->GetOutputPort());
-  ConfigureFit(fit);
+  FitHandPiece(producer, HandPiece(), fit);
   vtkNew<etf_test::MessageObserver> messages, executive;
   messages->Observe(fit);
   executive->Observe(fit->GetExecutive());
