@@ -46,6 +46,8 @@ float etf_blockStepsLeft; // whole steps left inside the current active block
 // image with skipping is within 1/256 of the one without.
 #define ETF_SKIPPING_BUDGET (1.0 / 256.0)
 float etf_skippedDepth; // the bound of the optical depth this ray has skipped so far
+bool etf_chainSegments; // steps of at most one voxel per axis: segments may be leapt block after block
+bool etf_pendingLeap;   // the last iteration leapt: look at the next block first
 #endif
 #ifdef ETF_BLOCK_LISTS
 uvec2 etf_blockList; // the ETFs of the current active block (bit j: ETF 32 w + j in word w)

@@ -13,6 +13,55 @@
     g_dataPos = etf_rayStart + (g_currentT - etf_rayStartT) * g_dirStep;
     if (!g_skip)
     {
+#ifdef ETF_SKIPPING
+      // A pending leap: the last iteration leapt a block, so this one looks at
+      // the next block before it fetches anything, and leaps it too when the
+      // ray can afford it: a run of leapt blocks then costs one iteration
+      // with no feature fetch per block, not two samples per block (with one
+      // block per two iterations, a frame with every block leapt took 0.26x
+      // of the unskipped frame). Point sampling: the leap removes the
+      // current sample n and the samples after it inside its block Y, n ..
+      // n + k. Segments: the current sample n ends the last removed segment;
+      // the leap removes the segments ending at n + 1 .. n + 1 + k (p_{n+1}
+      // .. p_{n+1+k} inside Y), the first of which starts at p_n, one step
+      // before Y: within the voxel around Y that Y's box covers too (see
+      // vtkEllipsoidalGaussianVolumeBlocks), given steps of at most one
+      // voxel per axis (etf_chainSegments, the condition for a pending leap
+      // in these modes); a segment's features, interpolated linearly between
+      // its ends, stay in that box, which is convex. So kappa_b bounds the
+      // extinction along all k + 1 removed samples or segments. Each leap
+      // leaves a later iteration to come: a sample to process (point) or to
+      // fetch as the new previous one (segments).
+      bool etf_fetch = true;
+      while (etf_pendingLeap) // a loop run at most once (see below)
+      {
+        etf_pendingLeap = false;
+#if ETF_MODE == 2
+        vec3 etf_next = g_dataPos;
+        float etf_last = floor(g_terminatePointMax - g_currentT) - 1.0;
+#else
+        vec3 etf_next = etf_rayStart + (g_currentT + 1.0 - etf_rayStartT) * g_dirStep;
+        float etf_last = floor(g_terminatePointMax - g_currentT) - 2.0;
+#endif
+        ivec3 etf_nextBlock = etf_blockOf(etf_next);
+        float etf_k = min(etf_stepsInsideBlock(etf_next, etf_nextBlock), etf_last);
+        float etf_nextCharge = (1.0 - g_fragColor.a) *
+          etf_readBlockExtinction(etf_nextBlock).x * (etf_k + 1.0) * etf_segmentLength;
+        if (etf_k >= 0.0 && etf_skippedDepth + etf_nextCharge <= ETF_SKIPPING_BUDGET)
+        {
+          etf_skippedDepth += etf_nextCharge;
+          g_currentT += etf_k;
+          g_dataPos = etf_rayStart + (g_currentT - etf_rayStartT) * g_dirStep;
+          etf_pendingLeap = true;
+          etf_fetch = false;
+        }
+        break;
+      }
+      // The sample itself (a loop run at most once: lanes with a pending
+      // leap skip it).
+      while (etf_fetch)
+      {
+#endif
       vec3 etf_sampleGradient;
 #ifdef ETF_DEFERRED_NORMAL
       etf_samplePosition = g_dataPos;
@@ -94,6 +143,11 @@
           g_currentT += etf_leap;
           etf_hasPrevious = false;
           etf_blockStepsLeft = 0.0;
+#if ETF_MODE == 2
+          etf_pendingLeap = true;
+#else
+          etf_pendingLeap = etf_chainSegments;
+#endif
         }
         else
         {
@@ -114,6 +168,8 @@
         }
         break;
       }
+      break;
+      }
 #endif
     }
     else
@@ -121,5 +177,6 @@
       etf_hasPrevious = false;
 #ifdef ETF_SKIPPING
       etf_blockStepsLeft = -1.0;
+      etf_pendingLeap = false;
 #endif
     }

@@ -18,6 +18,8 @@
 #ifdef ETF_SKIPPING
   etf_blockStepsLeft = -1.0;
   etf_skippedDepth = 0.0;
+  etf_pendingLeap = false;
+  etf_chainSegments = all(lessThanEqual(abs(g_dirStep) * etf_textureSize, vec3(1.0)));
 #endif
 #ifdef ETF_BLOCK_LISTS
   // Bits 0 .. etf_count - 1: every drawn ETF.
