@@ -67,6 +67,7 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeSkipping Skipping; // the blocks and their textures
   vtkEllipsoidalGaussianVolumeGradientImage Gradient; // UPLOADED: (value, |grad|)
   bool Uploaded = false; // the last prepared render read the uploaded |grad|
+  bool SkippingRendered = false; // the last prepared render's shader leaps blocks
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
   int UniformComponents = 0;
@@ -328,8 +329,8 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 {
   return vtkEllipsoidalGaussianVolumeFunctions::GetNumberOfUniformComponents(
-    this->IntegrationMode == NUMERICAL, this->EmptySpaceSkipping) +
-    (this->EmptySpaceSkipping ? 1 : 0) + (this->UsesBlockLists() ? 1 : 0) +
+    this->IntegrationMode == NUMERICAL, this->Impl->SkippingRendered) +
+    (this->Impl->SkippingRendered ? 1 : 0) + (this->UsesBlockLists() ? 1 : 0) +
     (this->Impl->Shade ? vtkEllipsoidalGaussianVolumeLighting::GetNumberOfUniformComponents() : 0);
 }
 
@@ -455,7 +456,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
   configuration.UploadedGradient = impl.Uploaded;
   configuration.Components[0] = impl.Uploaded ? 0 : components[0];
   configuration.Components[1] = impl.Uploaded ? 1 : components[1];
-  configuration.Skipping = this->EmptySpaceSkipping;
+  configuration.Skipping = impl.SkippingRendered;
   configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
   configuration.Lights = impl.Shade ? impl.Lighting.GetNumberOfLights() : 0;
@@ -583,19 +584,29 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
       break;
   }
 
-  if (!this->PrepareBlocks(input, scalars) || !this->PrepareShader(ren, vol, input, scalars))
+  if (!this->PrepareBlocks(input, scalars))
   {
     return false;
   }
   this->PackFunctions(tf, vol);
+  // Block flags (when the drawn ETFs change) before the shader: where almost
+  // no block can be leapt the shader is built without skipping.
+  const bool blocksUpdated = impl.Skipping.UpdateFlags(
+    impl.Functions, SkippingOpticalDepth, this->EmptySpaceSkipping && this->BlockFunctionLists);
+  impl.SkippingRendered = this->EmptySpaceSkipping && impl.Skipping.WorthSkipping();
+  if (!this->PrepareShader(ren, vol, input, scalars))
+  {
+    return false;
+  }
 
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
 
-  // Block flags (when the drawn ETFs change) and the skipping textures.
+  // The skipping textures the shader reads.
   std::vector<std::string> uploadErrors;
-  if (impl.Skipping.Update(ren, uniforms, impl.Functions, SkippingOpticalDepth,
-        this->EmptySpaceSkipping, this->UsesBlockLists(), uploadErrors))
+  impl.Skipping.Update(ren, uniforms, impl.Functions, SkippingOpticalDepth,
+    impl.SkippingRendered, this->UsesBlockLists(), uploadErrors);
+  if (blocksUpdated)
   {
     this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds();
     ++this->NumberOfBlockUpdates;
@@ -604,7 +615,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   {
     vtkErrorMacro(<< "Cannot render: " << uploadError);
   }
-  if (!impl.Skipping.Uploaded(this->EmptySpaceSkipping, this->UsesBlockLists()))
+  if (!impl.Skipping.Uploaded(impl.SkippingRendered, this->UsesBlockLists()))
   {
     return false; // the shader would read a texture that is not there
   }
@@ -613,7 +624,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(
       (impl.Uploaded ? impl.Gradient.GetArray() : scalars)->GetDataType()),
     this->IntegrationMode == NUMERICAL,
-    this->EmptySpaceSkipping ? &impl.Skipping.GetBlocks() : nullptr);
+    impl.SkippingRendered ? &impl.Skipping.GetBlocks() : nullptr);
 
   // VTK 9.1 keeps one shader program per mapper, built for the shader
   // property it last saw: when this render draws another volume, rebuild (the
@@ -649,7 +660,7 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
       ~ConfigurationScope() { this->Flag = false; }
     } scope(impl.ReportShaderConfiguration);
     impl.Skipping.Bind(vol->GetShaderProperty()->GetFragmentCustomUniforms(),
-      this->EmptySpaceSkipping, this->UsesBlockLists());
+      impl.SkippingRendered, this->UsesBlockLists());
     this->SubstituteRenderedScalars(impl.Uploaded);
     this->Superclass::GPURender(ren, vol);
     impl.Skipping.Unbind();
@@ -714,7 +725,12 @@ void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded
 //------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeMapper::UsesBlockLists() const
 {
-  return this->EmptySpaceSkipping && this->BlockFunctionLists;
+  return this->Impl->SkippingRendered && this->BlockFunctionLists;
+}
+
+bool vtkEllipsoidalGaussianVolumeMapper::GetRenderedEmptySpaceSkipping()
+{
+  return this->Impl->SkippingRendered;
 }
 
 //------------------------------------------------------------------------------

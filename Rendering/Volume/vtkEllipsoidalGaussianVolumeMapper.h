@@ -193,11 +193,21 @@ public:
    * bounding box; a ray leaps over a block while the optical depth it has
    * skipped, these bounds times the lengths leapt, stays within
    * GetSkippingOpticalDepthBound(), so the image changes by at most that
-   * (1/256) per channel. Rebuilds the shader.
+   * (1/256) per channel. Rebuilds the shader. Where fewer than 1 in 16
+   * blocks can be leapt whole (every other block's bound over its diagonal
+   * exceeds the budget), rays leap almost nothing and the shader is built
+   * without skipping, as if it were off (see GetRenderedEmptySpaceSkipping()).
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
   /** Whether empty-space skipping is on. */
   vtkGetMacro(EmptySpaceSkipping, bool);
+  /**
+   * Whether the last prepared render's shader skipped empty space:
+   * EmptySpaceSkipping on and at least 1 in 16 blocks leapable for the drawn
+   * ETFs (an ETF edit may change it, which rebuilds the shader once per
+   * change). False before the first render.
+   */
+  bool GetRenderedEmptySpaceSkipping();
   /** Turn empty-space skipping on. */
   virtual void EmptySpaceSkippingOn() { this->SetEmptySpaceSkipping(true); }
   /** Turn empty-space skipping off. */
@@ -361,7 +371,8 @@ public:
   /**
    * Fragment uniform components the mapper's own uniforms take in the current
    * configuration: 770 for the ETFs, 1024 more for the NUMERICAL erf table,
-   * 1028 more with skipping, 105 more when the last rendered volume was
+   * 1028 more with skipping (when rendered, see
+   * GetRenderedEmptySpaceSkipping()), 105 more when the last rendered volume was
    * shaded. When they and a reserve of 512 for VTK's own uniforms exceed
    * GetMaximumFragmentUniformComponents(), every render gives an error and
    * draws nothing.
@@ -411,6 +422,7 @@ private:
   bool PrepareShader(vtkRenderer* ren, vtkVolume* vol, vtkImageData* input, vtkDataArray* scalars);
   // The drawn ETFs as uniform values (edits never rebuild the shader).
   void PackFunctions(vtkEllipsoidalGaussianTransferFunction* tf, vtkVolume* vol);
+  // Lists in the shader: BlockFunctionLists and GetRenderedEmptySpaceSkipping().
   bool UsesBlockLists() const;
   // The superclass's copy of the input renders the (value, |grad|) array
   // with UPLOADED, the input's scalars otherwise.

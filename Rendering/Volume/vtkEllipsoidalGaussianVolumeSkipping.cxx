@@ -68,48 +68,63 @@ vtkEllipsoidalGaussianVolumeSkipping::vtkEllipsoidalGaussianVolumeSkipping() = d
 vtkEllipsoidalGaussianVolumeSkipping::~vtkEllipsoidalGaussianVolumeSkipping() = default;
 
 //------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::UpdateFlags(
+  const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool lists)
+{
+  // Lists are built only while they are on: turning them on rebuilds the flags.
+  if (this->FlagsValid && functions == this->LastFlagged && (!lists || this->Blocks.HasLists()))
+  {
+    return false;
+  }
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(functions.GetCount());
+  for (int j = 0; j < functions.GetCount(); ++j)
+  {
+    auto& g = gaussians[j];
+    functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
+  }
+  // The per-ray budget is exact (the shader charges each leap); a list may
+  // drop a uniform share of it per block (a ray crosses fewer blocks than
+  // nx + ny + nz), and the shader charges that too.
+  const int* counts = this->Blocks.GetBlockCounts();
+  this->Blocks.ComputeActiveFlags(gaussians, opticalDepth,
+    opticalDepth / std::max(1, counts[0] + counts[1] + counts[2]), lists);
+  this->LastFlagged = functions;
+  this->FlagsValid = true;
+  this->ListsUploaded = false;
+  this->ExtinctionUploaded = false;
+  timer->StopTimer();
+  this->LastUpdateSeconds = timer->GetElapsedTime();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeSkipping::WorthSkipping() const
+{
+  const int blocks = this->Blocks.GetNumberOfBlocks();
+  return blocks > 0 &&
+    static_cast<double>(blocks - this->Blocks.GetNumberOfActiveBlocks()) >=
+    MinimumLeapableFraction * blocks;
+}
+
+//------------------------------------------------------------------------------
 bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms* uniforms,
   const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
   bool lists, std::vector<std::string>& errors)
 {
   std::string error;
-  bool updated = false;
-  // Lists are built only while they are on: turning them on rebuilds the flags.
-  if (!this->FlagsValid || functions != this->LastFlagged ||
-    (lists && !this->Blocks.HasLists()))
+  const bool updated = this->UpdateFlags(functions, opticalDepth, lists);
+  // The lists' upload is part of the update's time (one try a render).
+  if (lists && !this->ListsUploaded)
   {
+    // New flags, or kept flags whose lists are not on the GPU: a failed
+    // upload of an earlier render, or released graphics resources.
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
-    std::vector<vtkEllipsoidalGaussianVolumeBlocks::Gaussian> gaussians(functions.GetCount());
-    for (int j = 0; j < functions.GetCount(); ++j)
-    {
-      auto& g = gaussians[j];
-      functions.GetGaussian(j, g.Center, g.Whitening, g.Tau);
-    }
-    // The per-ray budget is exact (the shader charges each leap); a list may
-    // drop a uniform share of it per block (a ray crosses fewer blocks than
-    // nx + ny + nz), and the shader charges that too.
-    const int* counts = this->Blocks.GetBlockCounts();
-    this->Blocks.ComputeActiveFlags(gaussians, opticalDepth,
-      opticalDepth / std::max(1, counts[0] + counts[1] + counts[2]), lists);
-    this->LastFlagged = functions;
-    this->FlagsValid = true;
-    this->ListsUploaded = false;
-    this->ExtinctionUploaded = false;
-    // The lists' upload is part of the update's time (one try a render).
-    if (lists)
-    {
-      this->TryUploadLists(ren, errors);
-    }
-    timer->StopTimer();
-    this->LastUpdateSeconds = timer->GetElapsedTime();
-    updated = true;
-  }
-  else if (lists && !this->ListsUploaded)
-  {
-    // Flags kept, lists not on the GPU: a failed upload of an earlier render,
-    // or released graphics resources. One try a render.
     this->TryUploadLists(ren, errors);
+    timer->StopTimer();
+    this->LastUpdateSeconds += timer->GetElapsedTime();
   }
   if (!lists || !this->ListsUploaded)
   {

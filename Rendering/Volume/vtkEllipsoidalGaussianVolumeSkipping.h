@@ -43,12 +43,32 @@ public:
   bool GetFlagsValid() const { return this->FlagsValid; }
 
   /**
-   * Recompute the blocks' flags when the drawn ETFs (functions) changed or
-   * were invalidated, with opticalDepth the per-ray budget, then upload what
+   * Recompute the blocks' flags (and lists when lists) when the drawn ETFs
+   * (functions) changed or were invalidated, with opticalDepth the per-ray
+   * budget; true when recomputed (a block update, which took
+   * GetLastUpdateSeconds()). Update() calls it first.
+   */
+  bool UpdateFlags(
+    const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool lists);
+
+  /**
+   * Whether the skipping shader can pay for itself: at least
+   * MinimumLeapableFraction of the blocks are not active (a ray may leap one
+   * whole along its diagonal). Where almost every block is active (the
+   * tooth's default suggestions: 98%, their tails reach its noisy
+   * background), rays leap almost nothing and the block bookkeeping only
+   * costs (measured there: frames took 1.06x ANALYTIC, 1.16x ADAPTIVE of the
+   * unskipped ones, with pending leaps), so the mapper
+   * builds the shader without skipping. Needs valid flags.
+   */
+  bool WorthSkipping() const;
+  static constexpr double MinimumLeapableFraction = 1.0 / 16.0;
+
+  /**
+   * UpdateFlags(), then upload what
    * this render reads: the lists when lists, the extinction bounds when
-   * skipping; a texture not read is dropped from uniforms. True when the
-   * flags were recomputed (a block update, which took
-   * GetLastUpdateSeconds()). Each texture this render reads and that is
+   * skipping; a texture not read is dropped from uniforms. True when this
+   * call recomputed the flags. Each texture this render reads and that is
    * not on the GPU is uploaded once (a failure is retried at the next
    * render, not in this one) and its failure appended to errors: one error
    * per failed texture per render. The uniform of a texture that did not

@@ -165,9 +165,13 @@ void SyntheticScene()
 // A ramp along x (value 8 i): each column of blocks has its own value range.
 // ETF B (green, value 200) is excluded from the lists of the first column of
 // blocks (values 0-72); moving it to value 24 must show in the next frame.
+// Above the ramp (k >= 16) the value is 255, far from both ETFs before and
+// after the move: its top layer of blocks stays leapable, so the shader skips
+// (GetRenderedEmptySpaceSkipping()) and uses the lists throughout.
 void RampEdit()
 {
-  auto image = etf_test::MakeVolume([](int i, int, int) { return 8.0 * i; });
+  auto image =
+    etf_test::MakeVolume([](int i, int, int k) { return k < 16 ? 8.0 * i : 255.0; });
   etf_test::Scene scene(image, 0.5);
   const double covariance[3] = { 25.0, 0.0, 100.0 };
   const double cA[2] = { 60.0, 8.0 }, cB[2] = { 200.0, 8.0 };
@@ -177,16 +181,18 @@ void RampEdit()
   scene.Mapper->BlockFunctionListsOn();
   const std::vector<float> before = scene.Render();
   const int* counts = scene.Mapper->GetBlockCounts();
-  const int firstColumn = 0 + counts[0] * (1 + counts[1] * 1); // block (0, 1, 1)
+  const int firstColumn = 0 + counts[0] * (1 + counts[1] * 0); // block (0, 1, 0)
   ETF_CHECK(scene.Mapper->GetBlockListWord(firstColumn, 0) == 1u); // A only
   const int pixel = etf_test::PixelAt(3.0, 15.5);                  // value 24
   ETF_CHECK(before[pixel + 1] < 0.01f);
 
+  ETF_CHECK(scene.Mapper->GetRenderedEmptySpaceSkipping());
   const int uploads = scene.Mapper->GetNumberOfVolumeUploads();
   const int builds = scene.Mapper->GetNumberOfShaderBuilds();
   const int blockUpdates = scene.Mapper->GetNumberOfBlockUpdates();
   scene.Functions->Translate(1, 24.0 - 200.0, 0.0);
   const std::vector<float> moved = scene.Render();
+  ETF_CHECK(scene.Mapper->GetRenderedEmptySpaceSkipping());
   ETF_CHECK(scene.Mapper->GetNumberOfShaderBuilds() == builds);
   ETF_CHECK(scene.Mapper->GetNumberOfVolumeUploads() == uploads);
   ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 1);
@@ -266,7 +272,9 @@ void ListUploadFailure()
   wide->SetDimensions(8 * nx + 1, 9, 9);
   wide->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   auto* values = static_cast<unsigned char*>(wide->GetScalarPointer());
-  std::fill(values, values + wide->GetNumberOfPoints(), static_cast<unsigned char>(100));
+  // Value 0, far from both ETFs: every block leapable, so the shader skips
+  // and reads the lists (where no block can be leapt it would not).
+  std::fill(values, values + wide->GetNumberOfPoints(), static_cast<unsigned char>(0));
   vtkNew<etf_test::MessageObserver> messages;
   messages->Observe(scene.Mapper);
   scene.Mapper->SetInputData(wide);

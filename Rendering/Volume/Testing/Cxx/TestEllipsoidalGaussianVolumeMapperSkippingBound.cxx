@@ -12,6 +12,8 @@
 //   rays leap the air (fewer active blocks than blocks, and an image that
 //   differs, within the bound).
 // Both with ANALYTIC and POINT_SAMPLED (their leaps remove different samples).
+// Where no block can be leapt (a wide ETF over the air), the shader is built
+// without skipping: the image is the unskipped one.
 #include "etfTestArguments.h"
 #include "etfMapperTestScene.h"
 #include "etfObliqueViewScene.h"
@@ -136,6 +138,7 @@ int main(int argc, char* argv[])
       ETF_CHECK(etf_test::MaxAlpha(exact) > 0.05); // something is drawn
       ETF_CHECK(HasFloatValues(exact));             // the read-back is not 8-bit
       ETF_CHECK(active < total); // something can be skipped
+      ETF_CHECK(mapper->GetRenderedEmptySpaceSkipping()); // and the shader skips
       if (set == suggested)
       {
         ETF_CHECK(difference > 0.0); // and the leaps removed something (within the bound)
@@ -149,6 +152,61 @@ int main(int argc, char* argv[])
       }
     }
   }
+
+  // Steps of 1.5 voxels: a leapt segment's start may then lie beyond the
+  // voxel around the next block that its box covers, so the segment modes
+  // leap one block per sample (no pending leap); point sampling still leaps
+  // block after block.
+  mapper->SetTransferFunction(suggested);
+  mapper->SetSampleDistance(1.5 * engine.Image->GetSpacing()[0]);
+  for (int mode :
+    { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED })
+  {
+    mapper->SetIntegrationMode(mode);
+    mapper->EmptySpaceSkippingOff();
+    const std::vector<float> exact = grab();
+    mapper->EmptySpaceSkippingOn();
+    const double difference = etf_test::MaxDifference(grab(), exact);
+    std::printf("Engine, default suggestions, %s, 1.5 voxel steps: skipping on vs off max %.5f\n",
+      mapper->GetIntegrationModeAsString(), difference);
+    ETF_CHECK(difference <= Tolerance);
+    ETF_CHECK(difference > 0.0);
+    ETF_CHECK(etf_test::MaxAlpha(exact) > 0.05);
+  }
+  mapper->SetSampleDistance(0.5);
+
+  // A faint, wide ETF over the air (value 0, 100 values and |grad| 100 of
+  // standard deviation) reaches every block: no block can be leapt whole, so
+  // the shader is built without skipping (the same image as skipping off, to
+  // the bit), and hiding that ETF brings skipping back with one shader build.
+  vtkNew<vtkEllipsoidalGaussianTransferFunction> foggy;
+  foggy->DeepCopy(suggested);
+  const double air[2] = { range[0], 0.0 }, wide[3] = { 1e4, 0.0, 1e4 }, grey[3] = { 1, 1, 1 };
+  const int fog = foggy->AddFunction(air, wide, 0.05, grey);
+  mapper->SetTransferFunction(foggy);
+  mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE);
+  mapper->EmptySpaceSkippingOff();
+  const std::vector<float> foggyExact = grab();
+  mapper->EmptySpaceSkippingOn();
+  const std::vector<float> foggySkipped = grab();
+  const int* counts = mapper->GetBlockCounts();
+  std::printf("Engine, fog over the air: %d of %d blocks active, skipping rendered %d, on vs "
+              "off max %.6f\n",
+    mapper->GetNumberOfActiveBlocks(), counts[0] * counts[1] * counts[2],
+    mapper->GetRenderedEmptySpaceSkipping() ? 1 : 0,
+    etf_test::MaxDifference(foggySkipped, foggyExact));
+  ETF_CHECK(mapper->GetEmptySpaceSkipping());
+  ETF_CHECK(!mapper->GetRenderedEmptySpaceSkipping());
+  ETF_CHECK(mapper->GetNumberOfActiveBlocks() == counts[0] * counts[1] * counts[2]);
+  ETF_CHECK(foggySkipped == foggyExact);
+  const int builds = mapper->GetNumberOfShaderBuilds();
+  foggy->SetVisibility(fog, false);
+  grab();
+  ETF_CHECK(mapper->GetRenderedEmptySpaceSkipping());
+  ETF_CHECK(mapper->GetNumberOfShaderBuilds() == builds + 1);
+  grab(); // no edit: no build
+  ETF_CHECK(mapper->GetNumberOfShaderBuilds() == builds + 1);
+
   window->RemoveRenderer(view.Renderer);
   floatColor->ReleaseGraphicsResources(window);
   return ETF_TEST_RESULT();
