@@ -68,8 +68,10 @@
 #include <cmath>
 #include <functional>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -158,6 +160,13 @@ vtkSmartPointer<vtkImageData> Load(const std::string& file, int shrinkFactor)
   vtkNew<vtkNrrdReader> reader;
   reader->SetFileName(file.c_str());
   reader->Update(); // whole extent: the gzip data cannot be read in pieces
+  if (reader->GetOutput()->GetNumberOfPoints() < 2)
+  {
+    // Every figure would be of an empty scene: stop (-D names the Data folder).
+    std::fprintf(stderr, "BenchmarkRendering: cannot read %s (give -D <the Data folder>)\n",
+      file.c_str());
+    std::exit(1);
+  }
   auto image = vtkSmartPointer<vtkImageData>::New();
   if (shrinkFactor > 1)
   {
@@ -1374,6 +1383,16 @@ int main(int argc, char* argv[])
     {
       options.Quick = true;
     }
+  }
+  // The tables go to files there: a directory that cannot be made would lose
+  // them silently (std::ofstream reports nothing).
+  std::error_code madeError;
+  std::filesystem::create_directories(options.OutputDirectory, madeError);
+  if (madeError || !std::filesystem::is_directory(options.OutputDirectory))
+  {
+    std::fprintf(stderr, "BenchmarkRendering: cannot write into the output directory %s (%s)\n",
+      options.OutputDirectory.c_str(), madeError.message().c_str());
+    return 1;
   }
   std::vector<Dataset> datasets;
   {

@@ -46,7 +46,7 @@
       <IntVectorProperty name="EmptySpaceSkipping" label="Empty Space Skipping"
                          command="SetEmptySpaceSkipping" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Skip blocks no visible ETF reaches (bounded optical depth error).</Documentation>
+        <Documentation>Leap over blocks the visible ETFs barely reach (at most 1/256 of optical depth left out per ray); where fewer than 1 in 16 blocks can be leapt the renderer does not skip.</Documentation>
       </IntVectorProperty>
     </RepresentationProxy>
 
