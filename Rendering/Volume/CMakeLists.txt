@@ -31,6 +31,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeBlocks.cxx
     vtkEllipsoidalGaussianVolumeFunctions.cxx
     vtkEllipsoidalGaussianVolumeGradientImage.cxx
+    vtkEllipsoidalGaussianVolumeGradientSource.cxx
     vtkEllipsoidalGaussianVolumeInput.cxx
     vtkEllipsoidalGaussianVolumeLighting.cxx
     vtkEllipsoidalGaussianVolumeRenderCounter.cxx
@@ -41,6 +42,7 @@ vtk_module_add_module(vtketf::ETFRenderingVolume
     vtkEllipsoidalGaussianVolumeBlocks.h
     vtkEllipsoidalGaussianVolumeFunctions.h
     vtkEllipsoidalGaussianVolumeGradientImage.h
+    vtkEllipsoidalGaussianVolumeGradientSource.h
     vtkEllipsoidalGaussianVolumeInput.h
     vtkEllipsoidalGaussianVolumeLighting.h
     vtkEllipsoidalGaussianVolumeRenderCounter.h

@@ -2,7 +2,7 @@
 
 #include "vtkEllipsoidalGaussianTransferFunction.h"
 #include "vtkEllipsoidalGaussianVolumeFunctions.h"
-#include "vtkEllipsoidalGaussianVolumeGradientImage.h"
+#include "vtkEllipsoidalGaussianVolumeGradientSource.h"
 #include "vtkEllipsoidalGaussianVolumeInput.h"
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
 #include "vtkEllipsoidalGaussianVolumeRenderCounter.h"
@@ -65,8 +65,7 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   bool Shade = false; // the last render's volume was shaded
   vtkEllipsoidalGaussianVolumeFunctions Functions;
   vtkEllipsoidalGaussianVolumeSkipping Skipping; // the blocks and their textures
-  vtkEllipsoidalGaussianVolumeGradientImage Gradient; // UPLOADED: (value, |grad|)
-  bool Uploaded = false; // the last prepared render read the uploaded |grad|
+  vtkEllipsoidalGaussianVolumeGradientSource GradientSource; // per sample or UPLOADED's image
   bool SkippingRendered = false; // the last prepared render's shader leaps blocks
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
@@ -217,19 +216,19 @@ void vtkEllipsoidalGaussianVolumeMapper::SetMaximumUploadedGradientMemory(vtkIdT
 
 int vtkEllipsoidalGaussianVolumeMapper::GetRenderedGradientMagnitudeSource()
 {
-  return this->Impl->Uploaded ? UPLOADED : ON_THE_FLY;
+  return this->Impl->GradientSource.GetUploaded() ? UPLOADED : ON_THE_FLY;
 }
 
 //------------------------------------------------------------------------------
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfGradientComputations()
 {
-  return this->Impl->Gradient.GetNumberOfComputations();
+  return this->Impl->GradientSource.GetImage().GetNumberOfComputations();
 }
 
 //------------------------------------------------------------------------------
 vtkImageData* vtkEllipsoidalGaussianVolumeMapper::GetUploadedGradientImage()
 {
-  return this->Impl->Gradient.GetImage();
+  return this->Impl->GradientSource.GetImage().GetImage();
 }
 
 //------------------------------------------------------------------------------
@@ -322,8 +321,9 @@ vtkIdType vtkEllipsoidalGaussianVolumeMapper::GetNumberOfNonFiniteValues()
 {
   // UPLOADED builds the boxes from the (value, |grad|) image, whose |grad|
   // is NaN around each non-finite value: count the values read instead.
-  return this->Impl->Uploaded ? this->Impl->Gradient.GetNumberOfNonFiniteValues()
-                              : this->Impl->Skipping.GetBlocks().GetNumberOfNonFiniteValues();
+  const vtkEllipsoidalGaussianVolumeGradientSource& gradient = this->Impl->GradientSource;
+  return gradient.GetUploaded() ? gradient.GetImage().GetNumberOfNonFiniteValues()
+                                : this->Impl->Skipping.GetBlocks().GetNumberOfNonFiniteValues();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
@@ -351,65 +351,39 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
   const bool twoFields = impl.Input.GetTwoFields();
   const int* components = impl.Input.GetComponents();
 
-  // UPLOADED: the (value, |grad|) image, once per input change; with it the
-  // blocks' boxes are [min, max] of the voxel value and |grad| over each
-  // block and its margin (the two-field boxes of that image), which bound
-  // the trilinear samples the shader reads.
-  // AUTOMATIC: UPLOADED while its image (two float32 a voxel) fits the limit.
-  const double uploadedBytes = 8.0 * static_cast<double>(scalars->GetNumberOfTuples());
-  impl.Uploaded = !twoFields &&
-    (this->GradientMagnitudeSource == UPLOADED ||
-      (this->GradientMagnitudeSource == AUTOMATIC &&
-        uploadedBytes <= static_cast<double>(this->MaximumUploadedGradientMemory)));
-  vtkImageData* boxInput = input;
-  vtkDataArray* boxScalars = scalars;
-  const int uploadedComponents[2] = { 0, 1 };
-  if (impl.Uploaded)
+  // Which gradient magnitude the render reads, and so what the block boxes
+  // bound: the input's scalars, or UPLOADED's (value, |grad|) image.
+  vtkEllipsoidalGaussianVolumeGradientSource& gradient = impl.GradientSource;
+  std::string gradientWarning, gradientError;
+  const bool resolved = gradient.Resolve(this->GradientMagnitudeSource,
+    this->MaximumUploadedGradientMemory, twoFields, input, scalars, components[0], gradientWarning,
+    gradientError);
+  if (!gradientWarning.empty())
   {
-    std::string gradientError;
-    impl.Gradient.Update(input, scalars, components[0], gradientError);
-    if (!impl.Gradient.GetArray() && this->GradientMagnitudeSource == AUTOMATIC)
-    {
-      // AUTOMATIC renders what ON_THE_FLY renders instead of nothing. The
-      // failure stays latched (no Release()): no retry until the input changes.
-      if (!gradientError.empty()) // once per failure, not once per frame
-      {
-        vtkWarningMacro(<< "AUTOMATIC gradient magnitude: " << gradientError
-                        << "; computing it per sample (ON_THE_FLY) instead.");
-      }
-      impl.Uploaded = false;
-    }
-    else if (!impl.Gradient.GetArray())
-    {
-      if (!gradientError.empty()) // once per failure, not once per frame
-      {
-        vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
-      }
-      impl.Uploaded = false;
-      return false;
-    }
-    else
-    {
-      boxInput = impl.Gradient.GetImage();
-      boxScalars = impl.Gradient.GetArray();
-    }
+    vtkWarningMacro(<< gradientWarning);
   }
-  else
+  if (!resolved)
   {
-    impl.Gradient.Release();
+    if (!gradientError.empty()) // once per failure, not once per frame
+    {
+      vtkErrorMacro(<< "Cannot render: " << gradientError << ".");
+    }
+    return false;
   }
+  const bool uploaded = gradient.GetUploaded();
 
   // Block grid and the count of non-finite values: once per input change.
-  if (impl.Skipping.GetBlocks().Update(boxInput, boxScalars, twoFields || impl.Uploaded,
-        impl.Uploaded ? uploadedComponents : components))
+  if (impl.Skipping.GetBlocks().Update(gradient.GetBoxInput(input),
+        gradient.GetRenderedScalars(scalars), twoFields || uploaded,
+        gradient.GetComponents(components)))
   {
     impl.Skipping.InvalidateFlags();
     ++this->NumberOfInputScans;
     if (this->GetNumberOfNonFiniteValues() > 0)
     {
       vtkWarningMacro(<< this->GetNumberOfNonFiniteValues() << " of "
-                      << (impl.Uploaded ? input->GetNumberOfPoints()
-                                        : impl.Skipping.GetBlocks().GetNumberOfValues())
+                      << (uploaded ? input->GetNumberOfPoints()
+                                   : impl.Skipping.GetBlocks().GetNumberOfValues())
                       << " input values read are NaN or infinite: they are treated as "
                          "transparent (a sample whose value or gradient reads one is not "
                          "composited, nor the segments that start or end at it).");
@@ -453,9 +427,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
   configuration.AdaptiveLength =
     this->IntegrationMode == ADAPTIVE ? this->AdaptiveThreshold : configuration.AdaptiveLength;
   configuration.TwoFields = twoFields;
-  configuration.UploadedGradient = impl.Uploaded;
-  configuration.Components[0] = impl.Uploaded ? 0 : components[0];
-  configuration.Components[1] = impl.Uploaded ? 1 : components[1];
+  configuration.UploadedGradient = impl.GradientSource.GetUploaded();
+  configuration.Components[0] = impl.GradientSource.GetComponents(components)[0];
+  configuration.Components[1] = impl.GradientSource.GetComponents(components)[1];
   configuration.Skipping = impl.SkippingRendered;
   configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
@@ -622,7 +596,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
 
   impl.Functions.SetUniforms(shaderProperty->GetFragmentCustomUniforms(),
     vtkEllipsoidalGaussianVolumeInput::GetTexelCorrection(
-      (impl.Uploaded ? impl.Gradient.GetArray() : scalars)->GetDataType()),
+      impl.GradientSource.GetRenderedScalars(scalars)->GetDataType()),
     this->IntegrationMode == NUMERICAL,
     impl.SkippingRendered ? &impl.Skipping.GetBlocks() : nullptr);
 
@@ -661,7 +635,7 @@ void vtkEllipsoidalGaussianVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* 
     } scope(impl.ReportShaderConfiguration);
     impl.Skipping.Bind(vol->GetShaderProperty()->GetFragmentCustomUniforms(),
       impl.SkippingRendered, this->UsesBlockLists());
-    this->SubstituteRenderedScalars(impl.Uploaded);
+    this->SubstituteRenderedScalars(impl.GradientSource.GetUploaded());
     this->Superclass::GPURender(ren, vol);
     impl.Skipping.Unbind();
   }
@@ -695,10 +669,11 @@ void vtkEllipsoidalGaussianVolumeMapper::SubstituteRenderedScalars(bool uploaded
   int cellFlag = 0;
   vtkDataArray* rendered = vtkAbstractMapper::GetScalars(copy, this->ScalarMode,
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  bool substituted = uploaded && this->Impl->Gradient.Substitute(copy, rendered);
+  const vtkEllipsoidalGaussianVolumeGradientImage& gradient = this->Impl->GradientSource.GetImage();
+  bool substituted = uploaded && gradient.Substitute(copy, rendered);
   if (substituted &&
     vtkAbstractMapper::GetScalars(copy, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
-      this->ArrayName, cellFlag) != this->Impl->Gradient.GetArray())
+      this->ArrayName, cellFlag) != gradient.GetArray())
   {
     // E.g. an unnamed array that is not the active scalars: the copy kept it.
     vtkErrorMacro(<< "UPLOADED: the rendered array could not be replaced by the (value, |grad|) "
@@ -769,10 +744,11 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "GradientMagnitudeSource: " << this->GetGradientMagnitudeSourceAsString()
-     << " (last render: " << (impl.Uploaded ? "Uploaded" : "OnTheFly") << ")\n";
+     << " (last render: " << (impl.GradientSource.GetUploaded() ? "Uploaded" : "OnTheFly") << ")\n";
   os << indent << "MaximumUploadedGradientMemory: " << this->MaximumUploadedGradientMemory
      << " bytes\n";
-  os << indent << "NumberOfGradientComputations: " << this->Impl->Gradient.GetNumberOfComputations() << "\n";
+  os << indent << "NumberOfGradientComputations: "
+     << impl.GradientSource.GetImage().GetNumberOfComputations() << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
   vtkEllipsoidalGaussianVolumeBlocks& blocks = impl.Skipping.GetBlocks();
   os << indent << "BlockListEntries: " << blocks.GetNumberOfListEntries() << "\n";
