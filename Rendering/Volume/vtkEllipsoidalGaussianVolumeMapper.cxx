@@ -18,7 +18,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
@@ -41,9 +40,6 @@ constexpr int MaximumFunctions = vtkEllipsoidalGaussianVolumeFunctions::MaximumF
 // Total optical depth empty-space skipping may drop along a ray (1/256: at
 // most one 8-bit grey level of opacity or colour).
 constexpr double SkippingOpticalDepth = 1.0 / 256.0;
-// GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, and what VTK's own uniforms may take.
-constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
-constexpr int UniformReserve = 512;
 } // namespace
 
 struct vtkEllipsoidalGaussianVolumeMapper::Internals
@@ -69,9 +65,6 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   bool SkippingRendered = false; // the last prepared render's shader leaps blocks
   vtkMTimeType WarnedUnrepresentableTime = 0;
   bool WarnedNoTransferFunction = false;
-  int UniformComponents = 0;
-  int UniformLimit = 0;
-  vtkWeakPointer<vtkRenderWindow> LimitWindow;
 
   static void OnFunctionsModified(vtkObject*, unsigned long, void* clientData, void*)
   {
@@ -336,7 +329,7 @@ int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfUniformComponents()
 
 int vtkEllipsoidalGaussianVolumeMapper::GetMaximumFragmentUniformComponents()
 {
-  return this->Impl->UniformLimit;
+  return this->Impl->Shader.GetUniformLimit();
 }
 
 int vtkEllipsoidalGaussianVolumeMapper::GetNumberOfShadingLights()
@@ -434,10 +427,6 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
   configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
   configuration.Lights = impl.Shade ? impl.Lighting.GetNumberOfLights() : 0;
-  configuration.MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
-  configuration.MaximumFunctions = MaximumFunctions;
-  configuration.ErfTableSize = vtkEllipsoidalGaussianVolumeFunctions::ErfTableSize;
-  configuration.ErfTableRange = vtkEllipsoidalGaussianVolumeFunctions::ErfTableRange;
   impl.Shader.SetConfiguration(configuration);
   std::string warnings, error;
   const bool applied = impl.Shader.Apply(shaderProperty, warnings, error);
@@ -451,24 +440,12 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
     return false;
   }
 
-  // The GL's uniform budget (queried once per window).
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (window && impl.LimitWindow != window)
+  // The GL's uniform budget: a program over it would not link.
+  std::string budgetError;
+  if (!impl.Shader.CheckUniformBudget(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()),
+        this->GetNumberOfUniformComponents(), budgetError))
   {
-    window->MakeCurrent();
-    int limit = 0;
-    window->GetState()->vtkglGetIntegerv(MaxFragmentUniformComponents, &limit);
-    impl.UniformLimit = limit;
-    impl.LimitWindow = window;
-  }
-  impl.UniformComponents = this->GetNumberOfUniformComponents();
-  if (impl.UniformLimit > 0 && impl.UniformComponents + UniformReserve > impl.UniformLimit)
-  {
-    vtkErrorMacro(<< "Cannot render: this configuration needs " << impl.UniformComponents
-                  << " fragment uniform components plus VTK's own (about " << UniformReserve
-                  << "), the GL offers " << impl.UniformLimit
-                  << " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); turn EmptySpaceSkipping off or "
-                     "use ANALYTIC.");
+    vtkErrorMacro(<< "Cannot render: " << budgetError << ".");
     return false;
   }
   return true;
@@ -764,8 +741,8 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "ActiveBlocks: " << blocks.GetNumberOfActiveBlocks() << "\n";
   os << indent << "EmptyBlocks: " << blocks.GetNumberOfEmptyBlocks() << "\n";
   os << indent << "NonFiniteValues: " << this->GetNumberOfNonFiniteValues() << "\n";
-  os << indent << "UniformComponents: " << impl.UniformComponents << " (GL limit "
-     << impl.UniformLimit << ")\n";
+  os << indent << "UniformComponents: " << impl.Shader.GetUniformComponents() << " (GL limit "
+     << impl.Shader.GetUniformLimit() << ")\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
   os << indent << "NumberOfVolumeUploads: " << this->NumberOfVolumeUploads << "\n";
   os << indent << "NumberOfBlockUpdates: " << this->NumberOfBlockUpdates << "\n";

@@ -1,5 +1,7 @@
 #include "vtkEllipsoidalGaussianVolumeShader.h"
 
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkShaderProperty.h"
 
 #include "etfLighting.h"
@@ -16,6 +18,9 @@
 
 namespace
 {
+// GL_MAX_FRAGMENT_UNIFORM_COMPONENTS.
+constexpr unsigned int MaxFragmentUniformComponents = 0x8B49;
+
 enum OwnedTag
 {
   SHADING_DEC = 0,
@@ -219,6 +224,33 @@ bool vtkEllipsoidalGaussianVolumeShader::Check(
         " (replaceFirst = true) is replaced by the ETF shader: the ETF mapper needs this tag.\n";
     }
     property->AddFragmentShaderReplacement(tags[t], true, this->Code[t], false);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEllipsoidalGaussianVolumeShader::CheckUniformBudget(
+  vtkOpenGLRenderWindow* window, int uniformComponents, std::string& error)
+{
+  // The GL's uniform budget (queried once per window).
+  if (window && this->LimitWindow != window)
+  {
+    window->MakeCurrent();
+    int limit = 0;
+    window->GetState()->vtkglGetIntegerv(MaxFragmentUniformComponents, &limit);
+    this->UniformLimit = limit;
+    this->LimitWindow = window;
+  }
+  this->UniformComponents = uniformComponents;
+  if (this->UniformLimit > 0 &&
+    this->UniformComponents + GetUniformReserve() > this->UniformLimit)
+  {
+    error = "this configuration needs " + std::to_string(this->UniformComponents) +
+      " fragment uniform components plus VTK's own (about " +
+      std::to_string(GetUniformReserve()) + "), the GL offers " +
+      std::to_string(this->UniformLimit) +
+      " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); turn EmptySpaceSkipping off or use ANALYTIC";
+    return false;
   }
   return true;
 }

@@ -26,16 +26,24 @@
  * the one recorded after the last check of that property (every change of a
  * replacement or of the custom uniform list bumps it); otherwise Apply() costs
  * one lookup. Properties are remembered through weak pointers.
+ *
+ * CheckUniformBudget() says whether the mapper's own fragment uniforms, and a
+ * reserve for VTK's, fit in the GL's GL_MAX_FRAGMENT_UNIFORM_COMPONENTS
+ * (queried once per window): a program over it would not link.
  */
 #ifndef vtkEllipsoidalGaussianVolumeShader_h
 #define vtkEllipsoidalGaussianVolumeShader_h
 
-#include "vtkType.h"        // For vtkMTimeType
-#include "vtkWeakPointer.h" // For the remembered properties
+#include "vtkEllipsoidalGaussianVolumeFunctions.h" // For the ETF and erf table sizes
+#include "vtkEllipsoidalGaussianVolumeLighting.h"  // For the most lights
+#include "vtkType.h"                               // For vtkMTimeType
+#include "vtkWeakPointer.h"                        // For the remembered properties
 
 #include <string> // For the code
 #include <vector> // For the lists
 
+class vtkOpenGLRenderWindow;
+class vtkRenderWindow;
 class vtkShaderProperty;
 
 class vtkEllipsoidalGaussianVolumeShader
@@ -52,10 +60,11 @@ public:
     bool BlockLists = false; // with Skipping: per-block ETF lists (etf_blockMasks)
     bool Shade = false; // gradient shading (etfLighting.glsl)
     int Lights = 0;     // lights shaded with (a loop of constant trip count)
-    int MaximumLights = 6;
-    int MaximumFunctions = 64;
-    int ErfTableSize = 1024;
-    double ErfTableRange = 4.0;
+    // The sizes of the helpers' uniform arrays and tables.
+    int MaximumLights = vtkEllipsoidalGaussianVolumeLighting::GetMaximumNumberOfLights();
+    int MaximumFunctions = vtkEllipsoidalGaussianVolumeFunctions::MaximumFunctions;
+    int ErfTableSize = vtkEllipsoidalGaussianVolumeFunctions::ErfTableSize;
+    double ErfTableRange = vtkEllipsoidalGaussianVolumeFunctions::ErfTableRange;
     double AdaptiveLength = 1.0; // ADAPTIVE: closed form from this whitened segment length
 
     bool operator==(const Configuration& o) const
@@ -87,6 +96,21 @@ public:
    */
   bool Apply(vtkShaderProperty* property, std::string& warnings, std::string& error);
 
+  /** Fragment uniform components left to VTK's own uniforms (about 512). */
+  static constexpr int GetUniformReserve() { return 512; }
+  /**
+   * Whether uniformComponents, the mapper's own fragment uniforms, plus
+   * GetUniformReserve() fit in window's GL_MAX_FRAGMENT_UNIFORM_COMPONENTS
+   * (queried when the window differs from the last one's; without a window,
+   * or while the limit is unknown, they fit). False, with the reason in
+   * error, when they do not.
+   */
+  bool CheckUniformBudget(vtkOpenGLRenderWindow* window, int uniformComponents, std::string& error);
+  /** The uniformComponents of the last CheckUniformBudget(). */
+  int GetUniformComponents() const { return this->UniformComponents; }
+  /** GL_MAX_FRAGMENT_UNIFORM_COMPONENTS of the last queried window (0 before). */
+  int GetUniformLimit() const { return this->UniformLimit; }
+
 private:
   struct PropertyState
   {
@@ -102,6 +126,9 @@ private:
   Configuration Current;
   std::vector<std::string> Code; // per owned tag
   std::vector<PropertyState> States;
+  int UniformComponents = 0;
+  int UniformLimit = 0;
+  vtkWeakPointer<vtkRenderWindow> LimitWindow; // the window UniformLimit was queried from
 };
 
 #endif
