@@ -194,3 +194,28 @@ std::string vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(const std::vect
   }
   return text.str();
 }
+
+//------------------------------------------------------------------------------
+std::string vtkEllipsoidalGaussianVolumeFunctions::DescribeUnrepresentable() const
+{
+  if (this->Unrepresentable.empty())
+  {
+    return std::string();
+  }
+  return "ETF(s) " + FormatIndices(this->Unrepresentable) +
+    " cannot be represented in single precision (a centre or whitening beyond float range, "
+    "e.g. a covariance near 1e-150 or a centre near 1e300) and are not drawn.";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkEllipsoidalGaussianVolumeFunctions::DescribeTruncated() const
+{
+  if (this->Truncated.empty())
+  {
+    return std::string();
+  }
+  return std::to_string(this->Eligible) + " visible ETFs exceed the limit of " +
+    std::to_string(MaximumFunctions) + ": drawing the first " + std::to_string(MaximumFunctions) +
+    " by index (ETFs " + FormatIndices(this->Indices) + "); not drawn: ETFs " +
+    FormatIndices(this->Truncated) + ".";
+}

@@ -82,6 +82,14 @@ public:
   /** Fragment uniform components SetUniforms() sets, tightly packed. */
   static int GetNumberOfUniformComponents(bool erfTable, bool blocks);
 
+  /**
+   * What the last Pack() did not draw, as messages for the mapper to report
+   * ("" when nothing): the visible ETFs that float cannot represent (a
+   * warning), and the eligible ones beyond MaximumFunctions (an error).
+   */
+  std::string DescribeUnrepresentable() const;
+  std::string DescribeTruncated() const;
+
   /** "0-3, 7, 9-12": a sorted list of indices in short form, for messages. */
   static std::string FormatIndices(const std::vector<int>& indices);
 

@@ -463,27 +463,16 @@ void vtkEllipsoidalGaussianVolumeMapper::PackFunctions(
     unitDistance = 1.0;
   }
   impl.Functions.Pack(tf, unitDistance);
-  const std::vector<int>& unrepresentable = impl.Functions.GetUnrepresentable();
-  if (!unrepresentable.empty() && impl.WarnedUnrepresentableTime != tf->GetMTime())
+  // Unrepresentable ETFs: once per edit of the set, not once per frame.
+  if (!impl.Functions.GetUnrepresentable().empty() &&
+    impl.WarnedUnrepresentableTime != tf->GetMTime())
   {
-    vtkWarningMacro(<< "ETF(s) "
-                    << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(unrepresentable)
-                    << " cannot be represented in single precision (a centre or whitening "
-                       "beyond float range, e.g. a covariance near 1e-150 or a centre near "
-                       "1e300) and are not drawn.");
+    vtkWarningMacro(<< impl.Functions.DescribeUnrepresentable());
     impl.WarnedUnrepresentableTime = tf->GetMTime();
   }
   if (!impl.Functions.GetTruncated().empty())
   {
-    vtkErrorMacro(<< impl.Functions.GetNumberOfEligible() << " visible ETFs exceed the limit of "
-                  << MaximumFunctions << ": drawing the first " << MaximumFunctions
-                  << " by index (ETFs "
-                  << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(
-                       impl.Functions.GetIndices())
-                  << "); not drawn: ETFs "
-                  << vtkEllipsoidalGaussianVolumeFunctions::FormatIndices(
-                       impl.Functions.GetTruncated())
-                  << ".");
+    vtkErrorMacro(<< impl.Functions.DescribeTruncated());
   }
 }
 
