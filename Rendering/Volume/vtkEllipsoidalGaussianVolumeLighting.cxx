@@ -1,5 +1,7 @@
 #include "vtkEllipsoidalGaussianVolumeLighting.h"
 
+#include "vtkEllipsoidalGaussianVolumeFunctions.h" // For RemoveUniforms
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -181,4 +183,19 @@ void vtkEllipsoidalGaussianVolumeLighting::SetUniforms(vtkRenderer* ren, vtkVolu
   uniforms->SetUniform4f("etf_material", material);
   uniforms->SetUniform2f("etf_shadeBand", band);
   uniforms->SetUniformi("etf_twoSidedLighting", ren->GetTwoSidedLighting() ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkEllipsoidalGaussianVolumeLighting::Update(bool shade, vtkRenderer* ren, vtkVolume* vol,
+  vtkImageData* input, vtkDataArray* scalars, int component, vtkUniforms* uniforms,
+  std::string& warnings)
+{
+  if (shade)
+  {
+    this->SetUniforms(ren, vol, input, scalars, component, uniforms, warnings);
+  }
+  else
+  {
+    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, GetUniformNames());
+  }
 }

@@ -63,6 +63,15 @@ public:
   void SetUniforms(vtkRenderer* ren, vtkVolume* vol, vtkImageData* input, vtkDataArray* scalars,
     int component, vtkUniforms* uniforms, std::string& warnings);
 
+  /**
+   * For a render that shades (shade, the volume property's ShadeOn),
+   * SetUniforms(); for one that does not, removes the shaded variant's
+   * uniforms from uniforms (only those present: the unshaded shader does not
+   * declare them, and a removal of an absent one would rebuild it).
+   */
+  void Update(bool shade, vtkRenderer* ren, vtkVolume* vol, vtkImageData* input,
+    vtkDataArray* scalars, int component, vtkUniforms* uniforms, std::string& warnings);
+
   /** Lights drawn at the last SetUniforms(). */
   int GetNumberOfLights() const { return this->NumberOfLights; }
 

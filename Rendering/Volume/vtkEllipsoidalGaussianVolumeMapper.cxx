@@ -398,19 +398,11 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   impl.Shade = vol->GetProperty()->GetShade() != 0;
-  if (impl.Shade)
+  std::string lightWarnings;
+  impl.Lighting.Update(impl.Shade, ren, vol, input, scalars, components[0], uniforms, lightWarnings);
+  if (!lightWarnings.empty())
   {
-    std::string lightWarnings;
-    impl.Lighting.SetUniforms(ren, vol, input, scalars, components[0], uniforms, lightWarnings);
-    if (!lightWarnings.empty())
-    {
-      vtkWarningMacro(<< "Shading: " << lightWarnings);
-    }
-  }
-  else
-  {
-    vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(
-      uniforms, vtkEllipsoidalGaussianVolumeLighting::GetUniformNames());
+    vtkWarningMacro(<< "Shading: " << lightWarnings);
   }
 
   // Shader replacements of this volume, on every render.
