@@ -1,6 +1,6 @@
 /**
  * @class   vtkEllipsoidalGaussianVolumeGradientSource
- * @brief   which gradient magnitude an ETF render reads: per sample, or the uploaded per-voxel image
+ * @brief   which gradient magnitude an ETF render reads: per sample, or uploaded per voxel
  *
  * Private helper of vtkEllipsoidalGaussianVolumeMapper (not wrapped). On every
  * render Resolve() turns the mapper's GradientMagnitudeSource into what the

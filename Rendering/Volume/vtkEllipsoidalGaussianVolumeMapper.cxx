@@ -60,7 +60,7 @@ struct vtkEllipsoidalGaussianVolumeMapper::Internals
   vtkEllipsoidalGaussianVolumeLighting Lighting;
   bool Shade = false; // the last render's volume was shaded
   vtkEllipsoidalGaussianVolumeFunctions Functions;
-  vtkEllipsoidalGaussianVolumeSkipping Skipping; // the blocks and their textures
+  vtkEllipsoidalGaussianVolumeSkipping Skipping;             // the blocks and their textures
   vtkEllipsoidalGaussianVolumeGradientSource GradientSource; // per sample or UPLOADED's image
   bool SkippingRendered = false; // the last prepared render's shader leaps blocks
   vtkMTimeType WarnedUnrepresentableTime = 0;
@@ -348,9 +348,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareBlocks(vtkImageData* input, vtkD
   // bound: the input's scalars, or UPLOADED's (value, |grad|) image.
   vtkEllipsoidalGaussianVolumeGradientSource& gradient = impl.GradientSource;
   std::string gradientWarning, gradientError;
-  const bool resolved = gradient.Resolve(this->GradientMagnitudeSource,
-    this->MaximumUploadedGradientMemory, twoFields, input, scalars, components[0], gradientWarning,
-    gradientError);
+  const bool resolved =
+    gradient.Resolve(this->GradientMagnitudeSource, this->MaximumUploadedGradientMemory, twoFields,
+      input, scalars, components[0], gradientWarning, gradientError);
   if (!gradientWarning.empty())
   {
     vtkWarningMacro(<< gradientWarning);
@@ -399,7 +399,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   impl.Shade = vol->GetProperty()->GetShade() != 0;
   std::string lightWarnings;
-  impl.Lighting.Update(impl.Shade, ren, vol, input, scalars, components[0], uniforms, lightWarnings);
+  impl.Lighting.Update(
+    impl.Shade, ren, vol, input, scalars, components[0], uniforms, lightWarnings);
   if (!lightWarnings.empty())
   {
     vtkWarningMacro(<< "Shading: " << lightWarnings);
@@ -705,8 +706,9 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
      << " (last render: " << (impl.GradientSource.GetUploaded() ? "Uploaded" : "OnTheFly") << ")\n";
   os << indent << "MaximumUploadedGradientMemory: " << this->MaximumUploadedGradientMemory
      << " bytes\n";
-  os << indent << "NumberOfGradientComputations: "
-     << impl.GradientSource.GetImage().GetNumberOfComputations() << "\n";
+  os << indent
+     << "NumberOfGradientComputations: " << impl.GradientSource.GetImage().GetNumberOfComputations()
+     << "\n";
   os << indent << "BlockFunctionLists: " << (this->BlockFunctionLists ? "On" : "Off") << "\n";
   vtkEllipsoidalGaussianVolumeBlocks& blocks = impl.Skipping.GetBlocks();
   os << indent << "BlockListEntries: " << blocks.GetNumberOfListEntries() << "\n";

@@ -242,13 +242,11 @@ bool vtkEllipsoidalGaussianVolumeShader::CheckUniformBudget(
     this->LimitWindow = window;
   }
   this->UniformComponents = uniformComponents;
-  if (this->UniformLimit > 0 &&
-    this->UniformComponents + GetUniformReserve() > this->UniformLimit)
+  if (this->UniformLimit > 0 && this->UniformComponents + GetUniformReserve() > this->UniformLimit)
   {
     error = "this configuration needs " + std::to_string(this->UniformComponents) +
-      " fragment uniform components plus VTK's own (about " +
-      std::to_string(GetUniformReserve()) + "), the GL offers " +
-      std::to_string(this->UniformLimit) +
+      " fragment uniform components plus VTK's own (about " + std::to_string(GetUniformReserve()) +
+      "), the GL offers " + std::to_string(this->UniformLimit) +
       " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); turn EmptySpaceSkipping off or use ANALYTIC";
     return false;
   }
