@@ -702,6 +702,8 @@ void vtkEllipsoidalGaussianVolumeMapper::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "IntegrationMode: " << this->GetIntegrationModeAsString() << "\n";
   os << indent << "AdaptiveThreshold: " << this->AdaptiveThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "RenderedEmptySpaceSkipping: " << (this->Impl->SkippingRendered ? "On" : "Off")
+     << "\n";
   os << indent << "GradientMagnitudeSource: " << this->GetGradientMagnitudeSourceAsString()
      << " (last render: " << (impl.GradientSource.GetUploaded() ? "Uploaded" : "OnTheFly") << ")\n";
   os << indent << "MaximumUploadedGradientMemory: " << this->MaximumUploadedGradientMemory

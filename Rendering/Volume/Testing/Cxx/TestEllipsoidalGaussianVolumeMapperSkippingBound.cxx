@@ -38,6 +38,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -114,6 +115,14 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkTextureObject> floatColor = UseFloatFramebuffer(window);
   ETF_CHECK(floatColor != nullptr);
   auto grab = [&]() { return view.Grab(); };
+  // The image with skipping off, then on, in mode.
+  auto offThenOn = [&](int mode) {
+    mapper->SetIntegrationMode(mode);
+    mapper->EmptySpaceSkippingOff();
+    std::vector<float> exact = grab();
+    mapper->EmptySpaceSkippingOn();
+    return std::make_pair(exact, grab());
+  };
   for (vtkEllipsoidalGaussianTransferFunction* set : { narrow.Get(), suggested })
   {
     const char* name = set == narrow.Get() ? "one narrow ETF" : "default suggestions";
@@ -121,11 +130,9 @@ int main(int argc, char* argv[])
     for (int mode :
       { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED })
     {
-      mapper->SetIntegrationMode(mode);
-      mapper->EmptySpaceSkippingOff();
-      const std::vector<float> exact = grab();
-      mapper->EmptySpaceSkippingOn();
-      const std::vector<float> skipped = grab();
+      const auto images = offThenOn(mode);
+      const std::vector<float>& exact = images.first;
+      const std::vector<float>& skipped = images.second;
       const int* counts = mapper->GetBlockCounts();
       const int total = counts[0] * counts[1] * counts[2];
       const int active = mapper->GetNumberOfActiveBlocks();
@@ -162,11 +169,9 @@ int main(int argc, char* argv[])
   for (int mode :
     { vtkEllipsoidalGaussianVolumeMapper::ANALYTIC, vtkEllipsoidalGaussianVolumeMapper::POINT_SAMPLED })
   {
-    mapper->SetIntegrationMode(mode);
-    mapper->EmptySpaceSkippingOff();
-    const std::vector<float> exact = grab();
-    mapper->EmptySpaceSkippingOn();
-    const double difference = etf_test::MaxDifference(grab(), exact);
+    const auto images = offThenOn(mode);
+    const std::vector<float>& exact = images.first;
+    const double difference = etf_test::MaxDifference(images.second, exact);
     std::printf("Engine, default suggestions, %s, 1.5 voxel steps: skipping on vs off max %.5f\n",
       mapper->GetIntegrationModeAsString(), difference);
     ETF_CHECK(difference <= Tolerance);
@@ -184,11 +189,9 @@ int main(int argc, char* argv[])
   const double air[2] = { range[0], 0.0 }, wide[3] = { 1e4, 0.0, 1e4 }, grey[3] = { 1, 1, 1 };
   const int fog = foggy->AddFunction(air, wide, 0.05, grey);
   mapper->SetTransferFunction(foggy);
-  mapper->SetIntegrationMode(vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE);
-  mapper->EmptySpaceSkippingOff();
-  const std::vector<float> foggyExact = grab();
-  mapper->EmptySpaceSkippingOn();
-  const std::vector<float> foggySkipped = grab();
+  const auto foggyImages = offThenOn(vtkEllipsoidalGaussianVolumeMapper::ADAPTIVE);
+  const std::vector<float>& foggyExact = foggyImages.first;
+  const std::vector<float>& foggySkipped = foggyImages.second;
   const int* counts = mapper->GetBlockCounts();
   std::printf("Engine, fog over the air: %d of %d blocks active, skipping rendered %d, on vs "
               "off max %.6f\n",
