@@ -526,6 +526,12 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
   // no block can be leapt the shader is built without skipping.
   const bool blocksUpdated = impl.Skipping.UpdateFlags(
     impl.Functions, SkippingOpticalDepth, this->EmptySpaceSkipping && this->BlockFunctionLists);
+  if (blocksUpdated)
+  {
+    // Counted here: a render that fails below keeps the flags it computed.
+    this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds();
+    ++this->NumberOfBlockUpdates;
+  }
   impl.SkippingRendered = this->EmptySpaceSkipping && impl.Skipping.WorthSkipping();
   if (!this->PrepareShader(ren, vol, input, scalars))
   {
@@ -541,8 +547,7 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
     impl.SkippingRendered, this->UsesBlockLists(), uploadErrors);
   if (blocksUpdated)
   {
-    this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds();
-    ++this->NumberOfBlockUpdates;
+    this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds(); // with the lists' upload
   }
   for (const std::string& uploadError : uploadErrors)
   {

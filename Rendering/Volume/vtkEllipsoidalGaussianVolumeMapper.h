@@ -27,7 +27,9 @@
  * float: a covariance of 1e-150, a centre at 1e300) is not drawn, with a
  * warning naming it, once per edit of the set. An edit of the set changes
  * uniforms only: no shader rebuild and no volume upload (see
- * GetNumberOfShaderBuilds(), GetNumberOfVolumeUploads()). Changing
+ * GetNumberOfShaderBuilds(), GetNumberOfVolumeUploads()), except an edit
+ * that takes the scene across the skipping threshold (see
+ * GetRenderedEmptySpaceSkipping()), which rebuilds once. Changing
  * IntegrationMode, EmptySpaceSkipping, the feature mode or the components read
  * rebuilds the shader once (compile-time switches of the ray loop).
  *
@@ -221,8 +223,10 @@ public:
    * per-block share of GetSkippingOpticalDepthBound()), and a sample
    * evaluates only its block's list. A ray charges what a list drops to the
    * same per-ray budget as its leaps (and evaluates every ETF in a block
-   * whose list it cannot afford), so the bound holds with lists too. The masks are an RGBA8 texture; an ETF edit recomputes and uploads
-   * them (no shader build, no volume upload). Rebuilds the shader.
+   * whose list it cannot afford), so the bound holds with lists too. The masks are an RGBA8 texture; an ETF edit recomputes them and,
+   * while the shader skips (GetRenderedEmptySpaceSkipping()), uploads them
+   * (no shader build, no volume upload). Rebuilds the shader. Where the
+   * shader does not skip it reads no lists either.
    */
   vtkSetMacro(BlockFunctionLists, bool);
   /** Whether per-block ETF lists are on. */
@@ -235,7 +239,8 @@ public:
    * Entries in all blocks' lists at the last block update (ETF evaluations
    * per sample summed over the blocks; the blocks with a non-empty list
    * times the drawn ETFs without lists). Lists are built only while they
-   * are used (BlockFunctionLists and EmptySpaceSkipping on): 0 until they
+   * are asked for (BlockFunctionLists and EmptySpaceSkipping on; also where
+   * the shader then does not skip, see GetRenderedEmptySpaceSkipping()): 0 until they
    * are first built (lists turned off keep the last ones until the next
    * block update), and turning them on builds them at the next render.
    */
@@ -371,8 +376,9 @@ public:
   /**
    * Fragment uniform components the mapper's own uniforms take in the current
    * configuration: 770 for the ETFs, 1024 more for the NUMERICAL erf table,
-   * 1028 more with skipping (when rendered, see
-   * GetRenderedEmptySpaceSkipping()), 105 more when the last rendered volume was
+   * 5 more with skipping (block counts and size, the bounds' sampler; 6 with
+   * lists; when rendered, see GetRenderedEmptySpaceSkipping()), 105 more when
+   * the last rendered volume was
    * shaded. When they and a reserve of 512 for VTK's own uniforms exceed
    * GetMaximumFragmentUniformComponents(), every render gives an error and
    * draws nothing.

@@ -247,7 +247,8 @@ bool vtkEllipsoidalGaussianVolumeShader::CheckUniformBudget(
     error = "this configuration needs " + std::to_string(this->UniformComponents) +
       " fragment uniform components plus VTK's own (about " + std::to_string(GetUniformReserve()) +
       "), the GL offers " + std::to_string(this->UniformLimit) +
-      " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); turn EmptySpaceSkipping off or use ANALYTIC";
+      " (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS); use ANALYTIC or ADAPTIVE instead of NUMERICAL "
+      "(its erf table takes 1024) or turn shading off";
     return false;
   }
   return true;

@@ -167,14 +167,21 @@ void TestUserReplacements()
   ETF_CHECK(messages->GetWarnings() == 0 && messages->GetErrors() == 0);
 
   // Custom template code without the mapper's tags: an error on every render.
+  // An ETF edit before it: the failing render computes (and counts) the new
+  // block flags, the edit back another update.
+  const int blockUpdates = scene.Mapper->GetNumberOfBlockUpdates();
+  scene.Functions->Translate(0, 1.0, 0.0);
   property->SetFragmentShaderCode("//VTK::System::Dec\nvoid main() {}\n");
   scene.Render();
   rgba = scene.Render();
   ETF_CHECK(messages->GetErrors() == 2 && messages->LastContains("custom fragment shader code"));
   ETF_CHECK(etf_test::MaxAlpha(rgba) == 0.0f);
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 1);
   property->SetFragmentShaderCode(nullptr);
+  scene.Functions->Translate(0, -1.0, 0.0);
   messages->Reset();
   rgba = scene.Render();
+  ETF_CHECK(scene.Mapper->GetNumberOfBlockUpdates() == blockUpdates + 2);
   ETF_CHECK(etf_test::MaxDifference(rgba, reference) < 1e-6);
   ETF_CHECK(messages->GetWarnings() == 0 && messages->GetErrors() == 0);
 }

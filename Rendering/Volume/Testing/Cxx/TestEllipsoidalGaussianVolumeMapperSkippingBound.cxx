@@ -153,7 +153,7 @@ int main(int argc, char* argv[])
       else
       {
         // Blocks no drawn ETF reaches (kappa_b = 0) are always leapt: the
-        // equality above is one with leaps, not one of two unskipped renders.
+        // bound above holds with leaps, not between two unskipped renders.
         std::printf("Engine, %s: %d empty blocks\n", name, mapper->GetNumberOfEmptyBlocks());
         ETF_CHECK(mapper->GetNumberOfEmptyBlocks() > 0);
       }
@@ -162,8 +162,9 @@ int main(int argc, char* argv[])
 
   // Steps of 1.5 voxels: a leapt segment's start may then lie beyond the
   // voxel around the next block that its box covers, so the segment modes
-  // leap one block per sample (no pending leap); point sampling still leaps
-  // block after block.
+  // leap one block per sample (no pending leap) on every ray whose step is
+  // over one voxel along some axis; point sampling still leaps block after
+  // block.
   mapper->SetTransferFunction(suggested);
   mapper->SetSampleDistance(1.5 * engine.Image->GetSpacing()[0]);
   for (int mode :
