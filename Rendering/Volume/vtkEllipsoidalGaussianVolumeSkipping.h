@@ -59,7 +59,9 @@ public:
    * background), rays leap almost nothing and the block bookkeeping only
    * costs (measured there: frames took 1.06x ANALYTIC, 1.16x ADAPTIVE of the
    * unskipped ones, with pending leaps), so the mapper
-   * builds the shader without skipping. Needs valid flags.
+   * builds the shader without skipping. Needs valid flags. 1/16 is a chosen
+   * value between the measured cases (the tooth, 1.9% leapable, loses; the
+   * Engine, 67%, gains 1.7-2x); the break-even was not measured.
    */
   bool WorthSkipping() const;
   static constexpr double MinimumLeapableFraction = 1.0 / 16.0;
