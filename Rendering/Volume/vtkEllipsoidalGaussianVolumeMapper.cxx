@@ -414,8 +414,9 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareShader(
     this->IntegrationMode == ADAPTIVE ? this->AdaptiveThreshold : configuration.AdaptiveLength;
   configuration.TwoFields = twoFields;
   configuration.UploadedGradient = impl.GradientSource.GetUploaded();
-  configuration.Components[0] = impl.GradientSource.GetComponents(components)[0];
-  configuration.Components[1] = impl.GradientSource.GetComponents(components)[1];
+  const int* renderedComponents = impl.GradientSource.GetComponents(components);
+  configuration.Components[0] = renderedComponents[0];
+  configuration.Components[1] = renderedComponents[1];
   configuration.Skipping = impl.SkippingRendered;
   configuration.BlockLists = this->UsesBlockLists();
   configuration.Shade = impl.Shade;
@@ -543,8 +544,8 @@ bool vtkEllipsoidalGaussianVolumeMapper::PrepareRender(vtkRenderer* ren, vtkVolu
 
   // The skipping textures the shader reads.
   std::vector<std::string> uploadErrors;
-  impl.Skipping.Update(ren, uniforms, impl.Functions, SkippingOpticalDepth,
-    impl.SkippingRendered, this->UsesBlockLists(), uploadErrors);
+  impl.Skipping.UploadTextures(
+    ren, uniforms, impl.SkippingRendered, this->UsesBlockLists(), uploadErrors);
   if (blocksUpdated)
   {
     this->LastBlockUpdateSeconds = impl.Skipping.GetLastUpdateSeconds(); // with the lists' upload

@@ -109,12 +109,10 @@ bool vtkEllipsoidalGaussianVolumeSkipping::WorthSkipping() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms* uniforms,
-  const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
-  bool lists, std::vector<std::string>& errors)
+void vtkEllipsoidalGaussianVolumeSkipping::UploadTextures(vtkRenderer* ren, vtkUniforms* uniforms,
+  bool skipping, bool lists, std::vector<std::string>& errors)
 {
   std::string error;
-  const bool updated = this->UpdateFlags(functions, opticalDepth, lists);
   // The lists' upload is part of the update's time (one try a render).
   if (lists && !this->ListsUploaded)
   {
@@ -122,7 +120,10 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
     // upload of an earlier render, or released graphics resources.
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
-    this->TryUploadLists(ren, errors);
+    if (!this->UploadLists(ren, error) && !error.empty())
+    {
+      errors.push_back(error);
+    }
     timer->StopTimer();
     this->LastUpdateSeconds += timer->GetElapsedTime();
   }
@@ -140,18 +141,6 @@ bool vtkEllipsoidalGaussianVolumeSkipping::Update(vtkRenderer* ren, vtkUniforms*
   if (!skipping || !this->ExtinctionUploaded)
   {
     vtkEllipsoidalGaussianVolumeFunctions::RemoveUniforms(uniforms, { "etf_blockExtinction" });
-  }
-  return updated;
-}
-
-//------------------------------------------------------------------------------
-void vtkEllipsoidalGaussianVolumeSkipping::TryUploadLists(
-  vtkRenderer* ren, std::vector<std::string>& errors)
-{
-  std::string error;
-  if (!this->UploadLists(ren, error) && !error.empty())
-  {
-    errors.push_back(error);
   }
 }
 

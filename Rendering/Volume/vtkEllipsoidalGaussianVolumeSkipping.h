@@ -37,7 +37,7 @@ public:
   vtkEllipsoidalGaussianVolumeBlocks& GetBlocks() { return this->Blocks; }
   const vtkEllipsoidalGaussianVolumeBlocks& GetBlocks() const { return this->Blocks; }
 
-  /** The next Update() recomputes the flags (new boxes, another ETF set). */
+  /** The next UpdateFlags() recomputes the flags (new boxes, another ETF set). */
   void InvalidateFlags() { this->FlagsValid = false; }
   /** Whether the flags (and lists) describe the last drawn ETFs. */
   bool GetFlagsValid() const { return this->FlagsValid; }
@@ -46,7 +46,7 @@ public:
    * Recompute the blocks' flags (and lists when lists) when the drawn ETFs
    * (functions) changed or were invalidated, with opticalDepth the per-ray
    * budget; true when recomputed (a block update, which took
-   * GetLastUpdateSeconds()). Update() calls it first.
+   * GetLastUpdateSeconds()). Call it before UploadTextures().
    */
   bool UpdateFlags(
     const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool lists);
@@ -67,18 +67,17 @@ public:
   static constexpr double MinimumLeapableFraction = 1.0 / 16.0;
 
   /**
-   * UpdateFlags(), then upload what
-   * this render reads: the lists when lists, the extinction bounds when
-   * skipping; a texture not read is dropped from uniforms. True when this
-   * call recomputed the flags. Each texture this render reads and that is
-   * not on the GPU is uploaded once (a failure is retried at the next
-   * render, not in this one) and its failure appended to errors: one error
-   * per failed texture per render. The uniform of a texture that did not
-   * upload is dropped.
+   * Upload what this render reads, for the flags of the last UpdateFlags():
+   * the lists when lists (their upload time added to
+   * GetLastUpdateSeconds()), the extinction bounds when skipping; a texture
+   * not read is dropped from uniforms. Each texture this render reads and
+   * that is not on the GPU is uploaded once (a failure is retried at the
+   * next render, not in this one) and its failure appended to errors: one
+   * error per failed texture per render. The uniform of a texture that did
+   * not upload is dropped.
    */
-  bool Update(vtkRenderer* ren, vtkUniforms* uniforms,
-    const vtkEllipsoidalGaussianVolumeFunctions& functions, double opticalDepth, bool skipping,
-    bool lists, std::vector<std::string>& errors);
+  void UploadTextures(vtkRenderer* ren, vtkUniforms* uniforms, bool skipping, bool lists,
+    std::vector<std::string>& errors);
   /** Whether the textures the render reads (per skipping, lists) are on the GPU. */
   bool Uploaded(bool skipping, bool lists) const;
   /** Seconds of the last flag update (the flags and the lists' upload). */
@@ -100,7 +99,6 @@ private:
   // False (with an error, none without a GL window) when not uploaded.
   bool UploadLists(vtkRenderer* ren, std::string& error);
   bool UploadExtinction(vtkRenderer* ren, std::string& error);
-  void TryUploadLists(vtkRenderer* ren, std::vector<std::string>& errors);
 
   vtkEllipsoidalGaussianVolumeBlocks Blocks;
   vtkEllipsoidalGaussianVolumeFunctions LastFlagged;
